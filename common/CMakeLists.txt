@@ -1,0 +1,17 @@
+# susano_common: value types, geometry, field, ball model, robot specs, SSL log files, and the
+# controller interface. Depends on the generated protocol library only.
+add_subdirectory(proto)
+
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
+
+add_library(susano_common
+  ball_model.cpp
+  field_geometry.cpp
+  geometry.cpp
+)
+target_include_directories(susano_common PUBLIC
+  ${PROJECT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(susano_common
+  PUBLIC susano_proto Eigen3::Eigen
+  PRIVATE susano_warnings)

@@ -1,0 +1,53 @@
+// The SSL field as data: Division A and B presets from the rules (PHYSICS.md section 1),
+// derived points and areas, and conversion to and from SSL_GeometryData.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "common/ids.h"
+
+namespace susano {
+
+/// Field dimensions [m] in the field frame (origin at the centre, x along the long axis).
+/// Names follow SSL_GeometryFieldSize.
+struct FieldGeometry {
+  Division division = Division::kB;
+  double field_length = 9.0;               // between the goal line centres
+  double field_width = 6.0;                // between the touch line centres
+  double boundary_width = 0.3;             // touch line to wall
+  double boundary_width_goal_line = 0.3;   // goal line to wall
+  double goal_width = 1.0;                 // inner width between the posts
+  double goal_depth = 0.18;                // inner depth
+  double goal_height = 0.16;               // crossbar height
+  double goal_wall_thickness = 0.02;
+  double defense_area_depth = 1.0;         // penalty_area_depth
+  double defense_area_width = 2.0;         // penalty_area_width
+  double goal_center_to_penalty_mark = 6.0;
+  double center_circle_radius = 0.5;
+  double line_thickness = 0.01;
+  double ball_radius = 0.0215;
+  double max_robot_radius = 0.09;
+  int max_robots_per_team = 6;
+
+  static FieldGeometry division_a();
+  static FieldGeometry division_b();
+  static FieldGeometry for_division(Division division);
+
+  double half_length() const { return field_length / 2.0; }
+  double half_width() const { return field_width / 2.0; }
+  /// Half extents of the carpet inside the walls [m].
+  double carpet_half_length() const { return half_length() + boundary_width_goal_line; }
+  double carpet_half_width() const { return half_width() + boundary_width; }
+
+  /// Centre of the goal line of the goal on the side of `sign` (+1 positive x, -1 negative x).
+  Eigen::Vector2d goal_center(int sign) const { return {sign * half_length(), 0.0}; }
+  Eigen::Vector2d penalty_mark(int sign) const {
+    return {sign * (half_length() - goal_center_to_penalty_mark), 0.0};
+  }
+  /// Inside the field lines (the lines belong to the field).
+  bool in_field(const Eigen::Vector2d& p, double margin = 0.0) const;
+  /// Inside the defense area on the side of `sign`, grown by `margin` [m].
+  bool in_defense_area(int sign, const Eigen::Vector2d& p, double margin = 0.0) const;
+};
+
+}  // namespace susano

@@ -1,0 +1,28 @@
+// What a controller sees each tick: exactly what a team receives from SSL-Vision and the game
+// controller, plus which team it is.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "common/ids.h"
+#include "messages_robocup_ssl_detection.pb.h"
+#include "messages_robocup_ssl_geometry.pb.h"
+#include "ssl_gc_referee_message.pb.h"
+
+namespace susano {
+
+struct Observation {
+  double time = 0.0;                        // [s] simulated time of this tick
+  TeamColor own_color = TeamColor::kBlue;
+  /// True when this team's goal is at positive x (from the referee's blue_team_on_positive_half).
+  bool own_goal_on_positive_x = false;
+  /// Detection frames that arrived since the last tick (one per camera and vision frame).
+  std::vector<SSL_DetectionFrame> detections;
+  /// The latest geometry packet, once one has been received.
+  std::optional<SSL_GeometryData> geometry;
+  /// The latest referee message, once one has been received.
+  std::optional<Referee> referee;
+};
+
+}  // namespace susano
