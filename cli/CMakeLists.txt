@@ -1,0 +1,10 @@
+# The `susano` executable: thin front ends over the libraries.
+add_executable(susano
+  main.cpp
+  ball_command.cpp
+  match_command.cpp
+  render_command.cpp
+  planned_commands.cpp
+)
+target_include_directories(susano PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(susano PRIVATE susano_common CLI11::CLI11 nlohmann_json::nlohmann_json susano_warnings)

@@ -1,0 +1,1 @@
+# susano_renderings: off-screen OSMesa renderer (filled by issue 5).
