@@ -1,7 +1,33 @@
-# susano_proto: C++ generated from the SSL wire protocols (see ../../../shared/design/PROTOCOLS.md).
+# susano_proto: C++ generated from the SSL wire protocols (see PROTOCOLS.md in this folder, the
+# design doc the .proto files were written from). Flat folder: files import each other by bare name.
 # Generated code lands in the build tree and is compiled without the project's warning flags.
 set(SUSANO_PROTO_FILES
-  # filled in by the protocol work (issue 2)
+  # SSL-Vision (current version)
+  messages_robocup_ssl_detection.proto
+  messages_robocup_ssl_geometry.proto
+  messages_robocup_ssl_wrapper.proto
+  # Tracked vision (ssl-game-controller variant)
+  messages_robocup_ssl_detection_tracked.proto
+  messages_robocup_ssl_wrapper_tracked.proto
+  # Game controller
+  ssl_gc_common.proto
+  ssl_gc_geometry.proto
+  ssl_gc_game_event.proto
+  ssl_gc_referee_message.proto
+  # Simulation protocol (package sslsim)
+  ssl_simulation_robot_control.proto
+  ssl_simulation_robot_feedback.proto
+  ssl_simulation_config.proto
+  ssl_simulation_control.proto
+  ssl_simulation_error.proto
+  ssl_simulation_synchronous.proto
+  ssl_simulation_custom_erforce_robot_spec.proto
+  ssl_simulation_custom_erforce_realism.proto
+  # grSim legacy protocol
+  grSim_Packet.proto
+  grSim_Commands.proto
+  grSim_Replacement.proto
+  grSim_Robotstatus.proto
 )
 
 add_library(susano_proto ${SUSANO_PROTO_FILES})
