@@ -1,5 +1,6 @@
 # Tests of common/.
 susano_add_test(NAME common_tests
   SOURCES
+    ball_model_test.cpp
     geometry_test.cpp
   LIBS susano_common)
