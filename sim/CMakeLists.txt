@@ -1,1 +1,15 @@
-# susano_sim: the world (filled by issue 3 and 4).
+# susano_sim: the simulated world on Box2D (physics), and later vision, referee and the match loop.
+add_library(susano_sim
+  ball.cpp
+  contact_router.cpp
+  field_bodies.cpp
+  motion_control.cpp
+  robot.cpp
+  robot_body.cpp
+  sim_config.cpp
+  simulator.cpp
+  wheel_kinematics.cpp
+)
+target_link_libraries(susano_sim
+  PUBLIC susano_common box2d::box2d
+  PRIVATE susano_warnings)

@@ -32,7 +32,10 @@ set(SUSANO_PROTO_FILES
 
 add_library(susano_proto ${SUSANO_PROTO_FILES})
 target_link_libraries(susano_proto PUBLIC protobuf::libprotobuf)
-target_include_directories(susano_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+# Generated code defines the deprecated enum values it declares; that is not a finding.
+target_compile_options(susano_proto PRIVATE -Wno-deprecated-declarations)
+# SYSTEM: the generated headers use deprecated enum values, which must not warn in project code.
+target_include_directories(susano_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 protobuf_generate(
   TARGET susano_proto
   LANGUAGE cpp

@@ -1,0 +1,71 @@
+// The simulated ball: a Box2D circle (bullet) whose ground friction follows the two-phase model
+// of common/ball_model.h, with its height integrated beside Box2D for chip kicks.
+#pragma once
+
+#include <box2d/b2_body.h>
+#include <box2d/b2_world.h>
+
+#include <Eigen/Core>
+
+#include "common/ball_model.h"
+#include "sim/body_state.h"
+#include "sim/sim_config.h"
+
+namespace susano::sim {
+
+class Ball {
+ public:
+  Ball(b2World& world, const SimConfig& config);
+
+  b2Body* body() const { return body_; }
+  const BallModel& model() const { return model_; }
+
+  Eigen::Vector2d position() const;
+  Eigen::Vector2d velocity() const;
+  double z() const { return z_; }
+  double vz() const { return vz_; }
+  BallPhase phase() const { return phase_; }
+  BallState state() const;
+
+  /// True while the ball is in the air.
+  bool airborne() const { return phase_ == BallPhase::kFlying; }
+
+  /// Places the ball (values already validated) and starts the matching phase.
+  void teleport(const Eigen::Vector2d& position, double z, const Eigen::Vector2d& velocity,
+                double vz, bool rolling);
+
+  /// A kick sets the ball's velocity: ground velocity `v_xy` [m/s] and upward speed `vz` [m/s].
+  void kick(const Eigen::Vector2d& v_xy, double vz);
+
+  /// The dribbler holds the ball this step (no ground friction while the roller turns it).
+  void set_held(bool held) { held_ = held; }
+
+  /// Adds a force [N] on the ball for the coming step (dribbler).
+  void add_force(const Eigen::Vector2d& force);
+
+  /// Before the Box2D step: ground friction, flight and hops.
+  void before_step(double dt);
+  /// After the Box2D step: impacts restart sliding, a slow ball stops.
+  void after_step();
+
+ private:
+  void start_sliding(double speed);
+  void start_rolling(double speed);
+  void integrate_flight(double dt);
+
+  b2Body* body_;
+  BallModel model_;
+  double mass_;
+  double gravity_;
+
+  double z_ = 0.0;
+  double vz_ = 0.0;
+  BallPhase phase_ = BallPhase::kStopped;
+  double phase_start_speed_ = 0.0;  // [m/s] the speed at which the current sliding phase began
+  int hops_ = 0;                    // touchdowns since the last chip
+  bool held_ = false;
+  Eigen::Vector2d pending_force_ = Eigen::Vector2d::Zero();    // [N] this step
+  Eigen::Vector2d expected_velocity_ = Eigen::Vector2d::Zero();  // [m/s] without any contact
+};
+
+}  // namespace susano::sim

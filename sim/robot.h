@@ -1,0 +1,83 @@
+// One simulated robot: its Box2D body, the command it follows, its onboard velocity controller,
+// kicker and dribbler state.
+#pragma once
+
+#include <cstdint>
+
+#include <box2d/b2_body.h>
+
+#include <Eigen/Core>
+
+#include "common/ids.h"
+#include "common/robot_command.h"
+#include "common/robot_specs.h"
+#include "sim/sim_config.h"
+#include "sim/wheel_kinematics.h"
+
+namespace susano::sim {
+
+/// Where the ball is relative to one robot, worked out once per step.
+struct BallRelation {
+  Eigen::Vector2d local = Eigen::Vector2d::Zero();  // ball centre in the robot frame [m]
+  double gap = 0.0;   // distance from the ball's surface to the hull [m] (negative: overlap)
+  bool touching = false;     // touches any part (gap within tolerance, ball low enough)
+  bool front_contact = false;  // touches the flat front within the dribbler width
+  bool in_dribbler = false;    // close enough to the front for the dribbler to pull it in
+};
+
+class Robot {
+ public:
+  Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body);
+
+  RobotId id() const { return id_; }
+  const RobotSpecs& specs() const { return specs_; }
+  b2Body* body() const { return body_; }
+
+  bool present() const { return present_; }
+  void set_present(bool present);
+
+  /// Takes a validated command at simulated time `now` [s].
+  void set_command(const RobotCommand& command, double now);
+
+  /// Applies the force and torque with which the onboard controller tracks the commanded
+  /// velocity during the coming step.
+  void apply_drive(double now, double dt);
+
+  /// The kicker is charged and the current command asks for a kick.
+  bool wants_kick(double now) const { return kick_armed_ && now >= recharged_at_; }
+  /// Kick speed [m/s] (3D, clamped to the robot's maximum for the kind) and angle [rad].
+  double kick_speed() const;
+  double kick_angle() const { return kick_angle_; }
+  /// Records that the kicker fired at `now`: it disarms and recharges.
+  void kicked(double now, double recharge_time);
+
+  bool dribbler_on() const { return dribbler_speed_ > 0.0; }
+
+  BallRelation& ball_relation() { return ball_relation_; }
+  const BallRelation& ball_relation() const { return ball_relation_; }
+
+  Eigen::Vector2d position() const;
+  double orientation() const;
+  Eigen::Vector2d velocity() const;
+  double angular_velocity() const;
+  Eigen::Vector2d heading() const;
+
+ private:
+  RobotId id_;
+  RobotSpecs specs_;
+  DriveParams drive_;
+  WheelKinematics wheels_;
+  b2Body* body_;
+  bool present_ = true;
+
+  MoveCommand move_ = NoMove{};
+  double last_command_time_ = -1.0e9;  // [s] long ago: a new robot stands still
+  bool kick_armed_ = false;
+  double kick_speed_ = 0.0;     // [m/s] as commanded
+  double kick_angle_ = 0.0;     // [rad]
+  double recharged_at_ = 0.0;   // [s]
+  double dribbler_speed_ = 0.0; // [rpm]
+  BallRelation ball_relation_;
+};
+
+}  // namespace susano::sim

@@ -1,0 +1,456 @@
+#include "sim/simulator.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <box2d/b2_world.h>
+
+#include "sim/field_bodies.h"
+#include "sim/robot_body.h"
+#include "sim/units.h"
+
+namespace susano::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Body angles grow without bound while robots turn; beyond this [rad] we wrap them back, so that
+// float precision of the heading never degrades.
+constexpr double kAngleWrapLimit = 64.0 * kPi;
+// Largest speed [m/s] a teleport may give: far above anything an SSL robot or kick produces, far
+// below Box2D's translation limit (40 m/s at our scale and 5 ms).
+constexpr double kMaxTeleportSpeed = 20.0;
+// Largest angular speed [rad/s] a teleport may give.
+constexpr double kMaxTeleportAngularSpeed = 100.0;
+// Chip angles must stay below vertical [degree].
+constexpr double kMaxKickAngle = 89.0;
+// How far from the ball teleport_safely puts robots (gap) [m].
+constexpr double kSafeTeleportGap = 0.01;
+// Where absent robots wait: far outside any field, disabled [m].
+constexpr double kParkingDistance = 100.0;
+
+std::string team_robot(RobotId id) {
+  return std::string(to_string(id.team)) + " " + std::to_string(id.id);
+}
+
+SimError nonfinite(const std::string& field, double value) {
+  return {"SUSANO_NONFINITE_VALUE", field + " must be a finite number, got " + std::to_string(value)};
+}
+
+// First non-finite value among `values`, as an error naming its field.
+SimResult check_finite(std::initializer_list<std::pair<const char*, double>> values,
+                       const std::string& prefix) {
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value)) return nonfinite(prefix + name, value);
+  }
+  return std::nullopt;
+}
+
+void hash_bytes(std::uint64_t& hash, const void* data, std::size_t size) {
+  constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= bytes[i];
+    hash *= kFnvPrime;
+  }
+}
+
+template <typename T>
+void hash_value(std::uint64_t& hash, T value) {
+  hash_bytes(hash, &value, sizeof(value));
+}
+
+}  // namespace
+
+Simulator::Simulator(const SimConfig& config) : config_(config) {
+  if (auto problem = config_.validate()) throw std::invalid_argument("SimConfig: " + *problem);
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  world_->SetAllowSleeping(false);
+  create_field_bodies(*world_, config_.geometry);
+  ball_ = std::make_unique<Ball>(*world_, config_);
+
+  robots_.reserve(2 * kSlotsPerTeam);
+  for (TeamColor team : kTeamColors) {
+    for (std::uint32_t id = 0; id < kSlotsPerTeam; ++id) {
+      const RobotId robot_id{team, id};
+      const b2Vec2 parking(to_b2(kParkingDistance + slot(robot_id)), to_b2(kParkingDistance));
+      b2Body* body = create_robot_body(*world_, config_.specs(team), slot(robot_id), parking, 0.0f);
+      robots_.emplace_back(robot_id, config_.specs(team), config_.drive, body);
+      robots_.back().set_present(false);
+    }
+  }
+  router_ = std::make_unique<ContactRouter>(config_.contacts, *ball_, robots_,
+                                            config_.geometry.goal_height);
+  world_->SetContactListener(router_.get());
+
+  robot_states_.reserve(robots_.size());
+  events_.reserve(256);
+  was_touching_.assign(robots_.size(), false);
+  update_ball_relations();
+  refresh_states();
+}
+
+Simulator::~Simulator() {
+  if (world_) world_->SetContactListener(nullptr);
+}
+
+void Simulator::step() {
+  const double dt = config_.dt;
+  for (Robot& robot : robots_) robot.apply_drive(time_, dt);
+  fire_kickers();
+  apply_dribblers();
+  ball_->before_step(dt);
+  world_->Step(static_cast<float>(dt), config_.velocity_iterations, config_.position_iterations);
+  time_ += dt;
+  ++steps_;
+  ball_->after_step();
+  update_ball_relations();
+  record_touches_and_contacts();
+  record_robot_collisions();
+  refresh_states();
+}
+
+void Simulator::update_ball_relations() {
+  const Eigen::Vector2d ball = ball_->position();
+  const double z = ball_->z();
+  const double rb = config_.ball_radius;
+  for (Robot& robot : robots_) {
+    BallRelation& rel = robot.ball_relation();
+    if (!robot.present()) {
+      rel = BallRelation{};
+      continue;
+    }
+    const RobotSpecs& specs = robot.specs();
+    const double theta = robot.orientation();
+    const double c = std::cos(theta), s = std::sin(theta);
+    const Eigen::Vector2d d = ball - robot.position();
+    rel.local = {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+    const double front = specs.center_to_dribbler;
+    const double half_width = specs.dribbler_width() / 2.0;
+    const double abs_y = std::abs(rel.local.y());
+    // Distance from the ball centre to the hull: the flat front, its corners, or the arc.
+    double hull_distance;
+    bool facing_front = false;
+    if (rel.local.x() > 0.0 && abs_y * front < rel.local.x() * half_width) {
+      // Within the angle of the front: the flat face or one of its corners.
+      if (rel.local.x() >= front && abs_y <= half_width) {
+        hull_distance = rel.local.x() - front;
+        facing_front = true;
+      } else {
+        hull_distance = (rel.local - Eigen::Vector2d(front, std::copysign(half_width, rel.local.y())))
+                            .norm();
+      }
+    } else {
+      hull_distance = rel.local.norm() - specs.radius;
+    }
+    rel.gap = hull_distance - rb;
+    const bool low = z <= specs.height;
+    const bool on_ground = z <= 2.0 * rb;
+    rel.touching = low && rel.gap <= config_.kicker.contact_tolerance;
+    rel.front_contact = facing_front && on_ground && rel.gap <= config_.kicker.contact_tolerance;
+    rel.in_dribbler = facing_front && on_ground && rel.gap <= config_.dribbler.capture_gap;
+  }
+}
+
+void Simulator::fire_kickers() {
+  for (Robot& robot : robots_) {
+    if (!robot.present() || !robot.wants_kick(time_) || !robot.ball_relation().front_contact) {
+      continue;
+    }
+    const double speed = robot.kick_speed();
+    const double angle = robot.kick_angle();
+    const Eigen::Vector2d v_xy = robot.velocity() + speed * std::cos(angle) * robot.heading();
+    const double vz = speed * std::sin(angle);
+    ball_->kick(v_xy, vz);
+    robot.kicked(time_, config_.kicker.recharge_time);
+    SimEvent event;
+    event.type = SimEventType::kKick;
+    event.time = time_;
+    event.robot = robot.id();
+    event.position = ball_->position();
+    event.speed = std::sqrt(v_xy.squaredNorm() + vz * vz);
+    event.kick_angle = angle * 180.0 / kPi;
+    events_.push_back(event);
+    // One kick per step: the ball has left every other front.
+    return;
+  }
+}
+
+void Simulator::apply_dribblers() {
+  if (ball_->airborne()) return;
+  const double m = config_.ball_mass;
+  const double dt = config_.dt;
+  const double rb = config_.ball_radius;
+  const Eigen::Vector2d ball_position = ball_->position();
+  const Eigen::Vector2d ball_velocity = ball_->velocity();
+  for (Robot& robot : robots_) {
+    if (!robot.present() || !robot.dribbler_on() || !robot.ball_relation().in_dribbler) continue;
+    const double theta = robot.orientation();
+    const double c = std::cos(theta), s = std::sin(theta);
+    const Eigen::Vector2d forward(c, s), left(-s, c);
+    // The hold point, at the centre of the front, and its velocity on the turning robot.
+    const Eigen::Vector2d arm = (robot.specs().center_to_dribbler + rb) * forward;
+    const Eigen::Vector2d hold = robot.position() + arm;
+    const double omega = robot.angular_velocity();
+    const Eigen::Vector2d hold_velocity = robot.velocity() + omega * Eigen::Vector2d(-arm.y(), arm.x());
+    const Eigen::Vector2d wanted =
+        hold_velocity + (hold - ball_position) / config_.dribbler.centring_time;
+    const Eigen::Vector2d force = m * (wanted - ball_velocity) / dt;
+    // The roller only pulls and centres: pushing the ball away is the front's job.
+    double f_forward = std::min(force.dot(forward), 0.0);
+    double f_left = force.dot(left);
+    const double magnitude = std::hypot(f_forward, f_left);
+    if (magnitude > config_.dribbler.grip_force) {
+      const double scale = config_.dribbler.grip_force / magnitude;
+      f_forward *= scale;
+      f_left *= scale;
+    }
+    const Eigen::Vector2d grip = f_forward * forward + f_left * left;
+    ball_->add_force(grip);
+    robot.body()->ApplyForce(force_to_b2(-grip), to_b2(hold), true);
+    ball_->set_held(true);
+  }
+}
+
+void Simulator::record_touches_and_contacts() {
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const Robot& robot = robots_[i];
+    const bool touching = robot.present() && robot.ball_relation().touching;
+    if (touching && !was_touching_[i]) {
+      SimEvent event;
+      event.type = SimEventType::kTouch;
+      event.time = time_;
+      event.robot = robot.id();
+      event.position = ball_->position();
+      events_.push_back(event);
+    }
+    was_touching_[i] = touching;
+  }
+}
+
+void Simulator::record_robot_collisions() {
+  for (const RobotContactBegin& contact : router_->robot_contacts()) {
+    SimEvent event;
+    event.type = SimEventType::kRobotCollision;
+    event.time = time_;
+    event.robot = robots_[contact.robot_a].id();
+    event.other = robots_[contact.robot_b].id();
+    event.position = contact.point;
+    event.robot_speed = contact.speed_a;
+    event.other_speed = contact.speed_b;
+    event.speed = contact.speed_a + contact.speed_b;
+    events_.push_back(event);
+  }
+  router_->clear_robot_contacts();
+}
+
+void Simulator::refresh_states() {
+  robot_states_.clear();
+  for (Robot& robot : robots_) {
+    if (!robot.present()) continue;
+    b2Body* body = robot.body();
+    double angle = body->GetAngle();
+    if (std::abs(angle) > kAngleWrapLimit) {
+      angle = std::remainder(angle, 2.0 * kPi);
+      body->SetTransform(body->GetPosition(), static_cast<float>(angle));
+    }
+    RobotState state;
+    state.id = robot.id();
+    state.position = robot.position();
+    state.orientation = std::remainder(angle, 2.0 * kPi);
+    state.velocity = robot.velocity();
+    state.angular_velocity = robot.angular_velocity();
+    state.dribbler_ball_contact = robot.ball_relation().front_contact;
+    state.touching_ball = robot.ball_relation().touching;
+    robot_states_.push_back(state);
+  }
+}
+
+std::optional<RobotState> Simulator::robot(RobotId id) const {
+  for (const RobotState& state : robot_states_) {
+    if (state.id == id) return state;
+  }
+  return std::nullopt;
+}
+
+SimResult Simulator::command(TeamColor team, const RobotCommand& command) {
+  const RobotId id{team, command.id};
+  const std::string prefix = "command for " + std::string(to_string(team)) + " robot " +
+                             std::to_string(command.id) + ": ";
+  if (command.id > kMaxRobotId) {
+    return SimError{"SUSANO_BAD_ROBOT_ID",
+                    prefix + "id must be at most " + std::to_string(kMaxRobotId)};
+  }
+  SimResult problem = std::visit(
+      [&](const auto& move) -> SimResult {
+        using T = std::decay_t<decltype(move)>;
+        if constexpr (std::is_same_v<T, LocalVelocity>) {
+          return check_finite({{"local_velocity.forward", move.forward},
+                               {"local_velocity.left", move.left},
+                               {"local_velocity.angular", move.angular}},
+                              prefix);
+        } else if constexpr (std::is_same_v<T, GlobalVelocity>) {
+          return check_finite({{"global_velocity.x", move.x},
+                               {"global_velocity.y", move.y},
+                               {"global_velocity.angular", move.angular}},
+                              prefix);
+        } else if constexpr (std::is_same_v<T, WheelVelocity>) {
+          return check_finite({{"wheel_velocity.front_right", move.front_right},
+                               {"wheel_velocity.back_right", move.back_right},
+                               {"wheel_velocity.back_left", move.back_left},
+                               {"wheel_velocity.front_left", move.front_left}},
+                              prefix);
+        } else {
+          return std::nullopt;
+        }
+      },
+      command.move);
+  if (problem) return problem;
+  if (auto bad = check_finite({{"kick_speed", command.kick_speed},
+                               {"kick_angle", command.kick_angle},
+                               {"dribbler_speed", command.dribbler_speed}},
+                              prefix)) {
+    return bad;
+  }
+  if (command.kick_speed < 0.0) {
+    return SimError{"SUSANO_BAD_KICK", prefix + "kick_speed must not be negative"};
+  }
+  if (command.kick_angle < 0.0 || command.kick_angle > kMaxKickAngle) {
+    return SimError{"SUSANO_BAD_KICK", prefix + "kick_angle must be between 0 and " +
+                                           std::to_string(kMaxKickAngle) + " degrees"};
+  }
+  if (command.dribbler_speed < 0.0) {
+    return SimError{"SUSANO_BAD_DRIBBLER", prefix + "dribbler_speed must not be negative"};
+  }
+  Robot& robot = robots_[slot(id)];
+  if (!robot.present()) {
+    return SimError{"SUSANO_ROBOT_ABSENT", prefix + "the robot is not on the field"};
+  }
+  robot.set_command(command, time_);
+  return std::nullopt;
+}
+
+SimResult Simulator::teleport_ball(const BallTeleport& t) {
+  const std::string prefix = "teleport ball: ";
+  for (const auto& [name, value] : {std::pair{"x", t.x}, std::pair{"y", t.y}, std::pair{"z", t.z},
+                                    std::pair{"vx", t.vx}, std::pair{"vy", t.vy},
+                                    std::pair{"vz", t.vz}}) {
+    if (value && !std::isfinite(*value)) return nonfinite(prefix + name, *value);
+  }
+  const BallState current = ball_->state();
+  const Eigen::Vector2d position(t.x.value_or(current.position.x()),
+                                 t.y.value_or(current.position.y()));
+  const Eigen::Vector2d velocity(t.vx.value_or(current.velocity.x()),
+                                 t.vy.value_or(current.velocity.y()));
+  const double z = t.z.value_or(current.z);
+  const double vz = t.vz.value_or(current.vz);
+  const FieldGeometry& g = config_.geometry;
+  if (std::abs(position.x()) > g.carpet_half_length() ||
+      std::abs(position.y()) > g.carpet_half_width()) {
+    return SimError{"SUSANO_OUTSIDE_FIELD", prefix + "position (" + std::to_string(position.x()) +
+                                                ", " + std::to_string(position.y()) +
+                                                ") is outside the field walls"};
+  }
+  if (z < 0.0) return SimError{"SUSANO_BAD_HEIGHT", prefix + "z must not be negative"};
+  if (std::hypot(velocity.norm(), vz) > kMaxTeleportSpeed) {
+    return SimError{"SUSANO_TOO_FAST", prefix + "speed must be at most " +
+                                           std::to_string(kMaxTeleportSpeed) + " m/s"};
+  }
+  ball_->teleport(position, z, velocity, vz, t.roll);
+  if (t.teleport_safely) {
+    const double rb = config_.ball_radius;
+    for (Robot& robot : robots_) {
+      if (!robot.present()) continue;
+      const Eigen::Vector2d away = robot.position() - position;
+      const double needed = robot.specs().radius + rb + kSafeTeleportGap;
+      const double distance = away.norm();
+      if (distance >= needed) continue;
+      const Eigen::Vector2d direction =
+          distance > 0.0 ? Eigen::Vector2d(away / distance) : Eigen::Vector2d(1.0, 0.0);
+      robot.body()->SetTransform(to_b2(Eigen::Vector2d(position + needed * direction)),
+                                 robot.body()->GetAngle());
+    }
+  }
+  update_ball_relations();
+  std::fill(was_touching_.begin(), was_touching_.end(), false);
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    was_touching_[i] = robots_[i].present() && robots_[i].ball_relation().touching;
+  }
+  refresh_states();
+  return std::nullopt;
+}
+
+SimResult Simulator::teleport_robot(const RobotTeleport& t) {
+  const std::string prefix = "teleport robot " + team_robot(t.id) + ": ";
+  if (t.id.id > kMaxRobotId) {
+    return SimError{"SUSANO_BAD_ROBOT_ID", prefix + "id must be at most " + std::to_string(kMaxRobotId)};
+  }
+  for (const auto& [name, value] : {std::pair{"x", t.x}, std::pair{"y", t.y},
+                                    std::pair{"orientation", t.orientation}}) {
+    if (value && !std::isfinite(*value)) return nonfinite(prefix + name, *value);
+  }
+  if (auto bad = check_finite({{"v_x", t.v_x}, {"v_y", t.v_y}, {"v_angular", t.v_angular}}, prefix)) {
+    return bad;
+  }
+  Robot& robot = robots_[slot(t.id)];
+  const bool present = t.present.value_or(robot.present());
+  if (!present) {
+    robot.set_present(false);
+    robot.body()->SetTransform(
+        b2Vec2(to_b2(kParkingDistance + slot(t.id)), to_b2(kParkingDistance)), 0.0f);
+    refresh_states();
+    return std::nullopt;
+  }
+  const Eigen::Vector2d old_position = robot.present() ? robot.position() : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d position(t.x.value_or(old_position.x()), t.y.value_or(old_position.y()));
+  const double orientation = t.orientation.value_or(robot.present() ? robot.orientation() : 0.0);
+  const FieldGeometry& g = config_.geometry;
+  if (std::abs(position.x()) > g.carpet_half_length() ||
+      std::abs(position.y()) > g.carpet_half_width()) {
+    return SimError{"SUSANO_OUTSIDE_FIELD", prefix + "position (" + std::to_string(position.x()) +
+                                                ", " + std::to_string(position.y()) +
+                                                ") is outside the field walls"};
+  }
+  if (std::hypot(t.v_x, t.v_y) > kMaxTeleportSpeed ||
+      std::abs(t.v_angular) > kMaxTeleportAngularSpeed) {
+    return SimError{"SUSANO_TOO_FAST", prefix + "velocity is too large"};
+  }
+  if (!robot.present()) robot.set_present(true);
+  b2Body* body = robot.body();
+  body->SetTransform(to_b2(position), static_cast<float>(std::remainder(orientation, 2.0 * kPi)));
+  body->SetLinearVelocity(to_b2(Eigen::Vector2d(t.v_x, t.v_y)));
+  body->SetAngularVelocity(static_cast<float>(t.v_angular));
+  update_ball_relations();
+  refresh_states();
+  return std::nullopt;
+}
+
+std::uint64_t Simulator::state_hash() const {
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a offset basis
+  hash_value(hash, steps_);
+  const b2Body* ball = ball_->body();
+  hash_value(hash, ball->GetPosition().x);
+  hash_value(hash, ball->GetPosition().y);
+  hash_value(hash, ball->GetLinearVelocity().x);
+  hash_value(hash, ball->GetLinearVelocity().y);
+  hash_value(hash, ball_->z());
+  hash_value(hash, ball_->vz());
+  hash_value(hash, static_cast<int>(ball_->phase()));
+  for (const Robot& robot : robots_) {
+    if (!robot.present()) continue;
+    const b2Body* body = robot.body();
+    hash_value(hash, Simulator::slot(robot.id()));
+    hash_value(hash, body->GetPosition().x);
+    hash_value(hash, body->GetPosition().y);
+    hash_value(hash, body->GetAngle());
+    hash_value(hash, body->GetLinearVelocity().x);
+    hash_value(hash, body->GetLinearVelocity().y);
+    hash_value(hash, body->GetAngularVelocity());
+  }
+  return hash;
+}
+
+}  // namespace susano::sim
