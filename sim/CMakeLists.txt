@@ -4,6 +4,7 @@ add_library(susano_sim
   contact_router.cpp
   field_bodies.cpp
   motion_control.cpp
+  random.cpp
   robot.cpp
   robot_body.cpp
   sim_config.cpp

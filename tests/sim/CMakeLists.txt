@@ -8,3 +8,9 @@ susano_add_test(NAME sim_physics_tests
     kicker_dribbler_test.cpp
     robot_physics_test.cpp
   LIBS susano_sim)
+
+# Tests of the simulated vision: cameras, realism, random numbers, the delay queue, frames.
+susano_add_test(NAME sim_vision_tests
+  SOURCES
+    random_test.cpp
+  LIBS susano_sim)
