@@ -9,6 +9,7 @@ add_library(susano_sim
   robot_body.cpp
   sim_config.cpp
   simulator.cpp
+  vision_realism.cpp
   wheel_kinematics.cpp
 )
 target_link_libraries(susano_sim

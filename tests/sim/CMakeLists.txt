@@ -13,4 +13,5 @@ susano_add_test(NAME sim_physics_tests
 susano_add_test(NAME sim_vision_tests
   SOURCES
     random_test.cpp
+    vision_realism_test.cpp
   LIBS susano_sim)
