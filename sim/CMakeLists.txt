@@ -1,6 +1,7 @@
 # susano_sim: the simulated world on Box2D (physics), and later vision, referee and the match loop.
 add_library(susano_sim
   ball.cpp
+  camera.cpp
   contact_router.cpp
   field_bodies.cpp
   motion_control.cpp

@@ -12,6 +12,7 @@ susano_add_test(NAME sim_physics_tests
 # Tests of the simulated vision: cameras, realism, random numbers, the delay queue, frames.
 susano_add_test(NAME sim_vision_tests
   SOURCES
+    camera_test.cpp
     random_test.cpp
     vision_realism_test.cpp
   LIBS susano_sim)
