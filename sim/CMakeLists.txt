@@ -5,6 +5,7 @@ add_library(susano_sim
   contact_router.cpp
   field_bodies.cpp
   motion_control.cpp
+  packet_delay_queue.cpp
   random.cpp
   robot.cpp
   robot_body.cpp

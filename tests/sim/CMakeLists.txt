@@ -13,6 +13,7 @@ susano_add_test(NAME sim_physics_tests
 susano_add_test(NAME sim_vision_tests
   SOURCES
     camera_test.cpp
+    packet_delay_queue_test.cpp
     random_test.cpp
     vision_realism_test.cpp
   LIBS susano_sim)
