@@ -13,3 +13,9 @@ add_library(susano_sim
 target_link_libraries(susano_sim
   PUBLIC susano_common box2d::box2d
   PRIVATE susano_warnings)
+
+if(SUSANO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(sim_benchmark bench/step_benchmark.cpp)
+  target_link_libraries(sim_benchmark PRIVATE susano_sim benchmark::benchmark susano_warnings)
+endif()
