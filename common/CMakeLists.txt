@@ -8,10 +8,11 @@ add_library(susano_common
   ball_model.cpp
   field_geometry.cpp
   geometry.cpp
+  trace.cpp
 )
 target_include_directories(susano_common PUBLIC
   ${PROJECT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(susano_common
   PUBLIC susano_proto Eigen3::Eigen
-  PRIVATE susano_warnings)
+  PRIVATE susano_warnings nlohmann_json::nlohmann_json)

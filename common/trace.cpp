@@ -1,0 +1,557 @@
+// JSON Lines reading and writing of traces, with every member checked on the way in.
+#include "common/trace.h"
+
+#include <cmath>
+#include <fstream>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+namespace susano {
+namespace {
+
+// ordered_json keeps the members in the order written (t first) and the notes in insertion order.
+using Json = nlohmann::ordered_json;
+
+// Bounds on what a reader accepts, so that a corrupt file cannot ask for absurd fields.
+constexpr double kMaxFieldDimension = 100.0;  // [m] any length in `field`
+constexpr int kMaxRobotsPerTeamLimit = static_cast<int>(kMaxRobotId) + 1;
+
+// The double members of FieldGeometry by their JSON names (all lengths in metres).
+struct FieldMember {
+  const char* name;
+  double FieldGeometry::*member;
+  bool may_be_zero;  // boundaries may be zero; every other length must be positive
+};
+constexpr FieldMember kFieldMembers[] = {
+    {"field_length", &FieldGeometry::field_length, false},
+    {"field_width", &FieldGeometry::field_width, false},
+    {"boundary_width", &FieldGeometry::boundary_width, true},
+    {"boundary_width_goal_line", &FieldGeometry::boundary_width_goal_line, true},
+    {"goal_width", &FieldGeometry::goal_width, false},
+    {"goal_depth", &FieldGeometry::goal_depth, false},
+    {"goal_height", &FieldGeometry::goal_height, false},
+    {"goal_wall_thickness", &FieldGeometry::goal_wall_thickness, false},
+    {"defense_area_depth", &FieldGeometry::defense_area_depth, false},
+    {"defense_area_width", &FieldGeometry::defense_area_width, false},
+    {"goal_center_to_penalty_mark", &FieldGeometry::goal_center_to_penalty_mark, false},
+    {"center_circle_radius", &FieldGeometry::center_circle_radius, false},
+    {"line_thickness", &FieldGeometry::line_thickness, false},
+    {"ball_radius", &FieldGeometry::ball_radius, false},
+    {"max_robot_radius", &FieldGeometry::max_robot_radius, false},
+};
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+std::string indexed(std::string_view base, std::size_t index) {
+  return std::string(base) + "[" + std::to_string(index) + "]";
+}
+
+double finite(double value, const std::string& path) {
+  if (!std::isfinite(value)) throw std::invalid_argument("trace: " + path + " is not finite");
+  return value;
+}
+
+Json point_json(const Eigen::Vector2d& p, const std::string& path) {
+  return Json::array({finite(p.x(), path + "[0]"), finite(p.y(), path + "[1]")});
+}
+
+Json field_json(const FieldGeometry& field) {
+  Json j = Json::object();
+  j["division"] = std::string(to_string(field.division));
+  for (const FieldMember& m : kFieldMembers) {
+    j[m.name] = finite(field.*m.member, std::string("field.") + m.name);
+  }
+  j["max_robots_per_team"] = field.max_robots_per_team;
+  return j;
+}
+
+Json annotations_json(const Annotations& a, const std::string& path) {
+  Json j = Json::object();
+  if (!a.strategy.empty()) j["strategy"] = a.strategy;
+  if (!a.possession.empty()) j["possession"] = a.possession;
+  if (!a.robots.empty()) {
+    Json robots = Json::array();
+    for (std::size_t i = 0; i < a.robots.size(); ++i) {
+      const RobotAnnotation& r = a.robots[i];
+      const std::string rpath = indexed(path + ".robots", i);
+      Json rj = Json::object();
+      rj["id"] = r.id;
+      if (!r.tactic.empty()) rj["tactic"] = r.tactic;
+      if (!r.play.empty()) rj["play"] = r.play;
+      if (r.target) rj["target"] = point_json(*r.target, rpath + ".target");
+      robots.push_back(std::move(rj));
+    }
+    j["robots"] = std::move(robots);
+  }
+  if (a.pass_line) {
+    j["pass_line"] = Json::array({point_json(a.pass_line->first, path + ".pass_line[0]"),
+                                  point_json(a.pass_line->second, path + ".pass_line[1]")});
+  }
+  if (a.intercept_point)
+    j["intercept_point"] = point_json(*a.intercept_point, path + ".intercept_point");
+  if (!a.notes.empty()) {
+    Json notes = Json::object();
+    for (const auto& [key, value] : a.notes) notes[key] = value;
+    j["notes"] = std::move(notes);
+  }
+  return j;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading: every accessor names the member it looks at, so an error says exactly where.
+
+[[noreturn]] void fail(const std::string& path, const std::string& reason) {
+  throw TraceError("", 0, path, reason);
+}
+
+std::string json_kind(const Json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  return "an object";
+}
+
+std::string join(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+const Json* find(const Json& obj, std::string_view key) {
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+const Json& require(const Json& obj, std::string_view key, const std::string& path) {
+  const Json* v = find(obj, key);
+  if (v == nullptr) fail(join(path, key), "missing");
+  return *v;
+}
+
+void expect_object(const Json& v, const std::string& path) {
+  if (!v.is_object()) fail(path, "expected an object, got " + json_kind(v));
+}
+
+const Json& expect_array(const Json& v, const std::string& path) {
+  if (!v.is_array()) fail(path, "expected an array, got " + json_kind(v));
+  return v;
+}
+
+double read_number(const Json& v, const std::string& path) {
+  if (!v.is_number()) fail(path, "expected a finite number, got " + json_kind(v));
+  const double value = v.get<double>();
+  if (!std::isfinite(value)) fail(path, "expected a finite number");
+  return value;
+}
+
+double read_number(const Json& obj, std::string_view key, const std::string& path) {
+  return read_number(require(obj, key, path), join(path, key));
+}
+
+std::uint64_t read_unsigned(const Json& v, const std::string& path, std::uint64_t max) {
+  if (!v.is_number_integer()) fail(path, "expected a non-negative integer, got " + json_kind(v));
+  if (v.is_number_unsigned()) {
+    const auto value = v.get<std::uint64_t>();
+    if (value <= max) return value;
+  } else if (v.get<std::int64_t>() >= 0) {
+    const auto value = static_cast<std::uint64_t>(v.get<std::int64_t>());
+    if (value <= max) return value;
+  }
+  fail(path, "expected an integer from 0 to " + std::to_string(max) + ", got " + v.dump());
+}
+
+std::uint32_t read_robot_id(const Json& v, const std::string& path) {
+  return static_cast<std::uint32_t>(read_unsigned(v, path, kMaxRobotId));
+}
+
+bool read_bool(const Json& v, const std::string& path) {
+  if (!v.is_boolean()) fail(path, "expected true or false, got " + json_kind(v));
+  return v.get<bool>();
+}
+
+std::string read_string(const Json& v, const std::string& path, bool allow_empty = true) {
+  if (!v.is_string()) fail(path, "expected a string, got " + json_kind(v));
+  std::string s = v.get<std::string>();
+  if (!allow_empty && s.empty()) fail(path, "expected a non-empty string");
+  return s;
+}
+
+TeamColor read_team(const Json& v, const std::string& path) {
+  const std::string name = read_string(v, path);
+  const auto team = team_color_from_string(name);
+  if (!team) fail(path, "expected \"blue\" or \"yellow\", got \"" + name + "\"");
+  return *team;
+}
+
+Eigen::Vector2d read_point(const Json& v, const std::string& path) {
+  if (!v.is_array() || v.size() != 2) fail(path, "expected [x, y], got " + v.dump());
+  return {read_number(v[0], path + "[0]"), read_number(v[1], path + "[1]")};
+}
+
+TraceBall read_ball(const Json& v, const std::string& path) {
+  expect_object(v, path);
+  TraceBall b;
+  b.x = read_number(v, "x", path);
+  b.y = read_number(v, "y", path);
+  b.z = read_number(v, "z", path);
+  b.vx = read_number(v, "vx", path);
+  b.vy = read_number(v, "vy", path);
+  b.vz = read_number(v, "vz", path);
+  return b;
+}
+
+TraceRobot read_robot(const Json& v, const std::string& path) {
+  expect_object(v, path);
+  TraceRobot r;
+  r.team = read_team(require(v, "team", path), join(path, "team"));
+  r.id = read_robot_id(require(v, "id", path), join(path, "id"));
+  r.x = read_number(v, "x", path);
+  r.y = read_number(v, "y", path);
+  r.theta = read_number(v, "theta", path);
+  r.vx = read_number(v, "vx", path);
+  r.vy = read_number(v, "vy", path);
+  r.omega = read_number(v, "omega", path);
+  r.ball_contact = read_bool(require(v, "ball_contact", path), join(path, "ball_contact"));
+  return r;
+}
+
+TraceReferee read_referee(const Json& v, const std::string& path) {
+  expect_object(v, path);
+  TraceReferee r;
+  r.stage = read_string(require(v, "stage", path), join(path, "stage"), false);
+  r.command = read_string(require(v, "command", path), join(path, "command"), false);
+  constexpr std::uint64_t kMaxScore = std::numeric_limits<std::uint32_t>::max();
+  r.blue_score = static_cast<std::uint32_t>(
+      read_unsigned(require(v, "blue_score", path), join(path, "blue_score"), kMaxScore));
+  r.yellow_score = static_cast<std::uint32_t>(
+      read_unsigned(require(v, "yellow_score", path), join(path, "yellow_score"), kMaxScore));
+  if (const Json* p = find(v, "designated_position")) {
+    r.designated_position = read_point(*p, join(path, "designated_position"));
+  }
+  if (const Json* s = find(v, "stage_time_left")) {
+    r.stage_time_left = read_number(*s, join(path, "stage_time_left"));
+  }
+  return r;
+}
+
+TraceEvent read_event(const Json& v, const std::string& path) {
+  expect_object(v, path);
+  TraceEvent e;
+  e.type = read_string(require(v, "type", path), join(path, "type"), false);
+  e.t = read_number(v, "t", path);
+  if (const Json* team = find(v, "team")) e.team = read_team(*team, join(path, "team"));
+  if (const Json* id = find(v, "id")) e.id = read_robot_id(*id, join(path, "id"));
+  if (const Json* speed = find(v, "speed")) e.speed = read_number(*speed, join(path, "speed"));
+  if (const Json* detail = find(v, "detail")) e.detail = read_string(*detail, join(path, "detail"));
+  return e;
+}
+
+Annotations read_annotations(const Json& v, const std::string& path) {
+  expect_object(v, path);
+  Annotations a;
+  if (const Json* s = find(v, "strategy")) a.strategy = read_string(*s, join(path, "strategy"));
+  if (const Json* p = find(v, "possession"))
+    a.possession = read_string(*p, join(path, "possession"));
+  if (const Json* robots = find(v, "robots")) {
+    const std::string rpath = join(path, "robots");
+    expect_array(*robots, rpath);
+    for (std::size_t i = 0; i < robots->size(); ++i) {
+      const Json& rj = (*robots)[i];
+      const std::string ipath = indexed(rpath, i);
+      expect_object(rj, ipath);
+      RobotAnnotation r;
+      r.id = read_robot_id(require(rj, "id", ipath), join(ipath, "id"));
+      if (const Json* t = find(rj, "tactic")) r.tactic = read_string(*t, join(ipath, "tactic"));
+      if (const Json* p = find(rj, "play")) r.play = read_string(*p, join(ipath, "play"));
+      if (const Json* t = find(rj, "target")) r.target = read_point(*t, join(ipath, "target"));
+      a.robots.push_back(std::move(r));
+    }
+  }
+  if (const Json* line = find(v, "pass_line")) {
+    const std::string lpath = join(path, "pass_line");
+    if (!line->is_array() || line->size() != 2) fail(lpath, "expected [[x, y], [x, y]]");
+    a.pass_line =
+        std::pair{read_point((*line)[0], lpath + "[0]"), read_point((*line)[1], lpath + "[1]")};
+  }
+  if (const Json* p = find(v, "intercept_point")) {
+    a.intercept_point = read_point(*p, join(path, "intercept_point"));
+  }
+  if (const Json* notes = find(v, "notes")) {
+    const std::string npath = join(path, "notes");
+    expect_object(*notes, npath);
+    for (const auto& [key, value] : notes->items()) {
+      // Notes are free-form: strings, numbers and booleans are kept as text.
+      if (value.is_string()) {
+        a.notes.emplace_back(key, value.get<std::string>());
+      } else if (value.is_number() || value.is_boolean()) {
+        if (value.is_number_float()) read_number(value, join(npath, key));
+        a.notes.emplace_back(key, value.dump());
+      } else {
+        fail(join(npath, key), "expected a string, a number or a boolean, got " + json_kind(value));
+      }
+    }
+  }
+  return a;
+}
+
+FieldGeometry read_field(const Json& v, const std::string& path) {
+  expect_object(v, path);
+  Division division = Division::kB;
+  if (const Json* d = find(v, "division")) {
+    const std::string name = read_string(*d, join(path, "division"));
+    const auto parsed = division_from_string(name);
+    if (!parsed) fail(join(path, "division"), "expected \"A\" or \"B\", got \"" + name + "\"");
+    division = *parsed;
+  }
+  // Members that are absent keep the division's preset, so a hand-written trace may say only
+  // {"division": "A"}.
+  FieldGeometry field = FieldGeometry::for_division(division);
+  for (const FieldMember& m : kFieldMembers) {
+    const Json* value = find(v, m.name);
+    if (value == nullptr) continue;
+    const std::string mpath = join(path, m.name);
+    const double x = read_number(*value, mpath);
+    if (x < 0.0 || (x == 0.0 && !m.may_be_zero) || x > kMaxFieldDimension) {
+      fail(mpath, std::string(m.may_be_zero ? "expected 0 to " : "expected more than 0 up to ") +
+                      std::to_string(static_cast<int>(kMaxFieldDimension)) + " m, got " +
+                      value->dump());
+    }
+    field.*m.member = x;
+  }
+  if (const Json* n = find(v, "max_robots_per_team")) {
+    field.max_robots_per_team = static_cast<int>(
+        read_unsigned(*n, join(path, "max_robots_per_team"), kMaxRobotsPerTeamLimit));
+  }
+  return field;
+}
+
+// Reads one line into `line` without trusting its length. Returns false at the end of input;
+// `too_long` is set when the line exceeded kMaxTraceLineBytes (the rest of it is skipped).
+bool read_line_bounded(std::istream& in, std::string& line, bool& too_long) {
+  line.clear();
+  too_long = false;
+  std::streambuf* buf = in.rdbuf();
+  if (buf == nullptr) return false;
+  bool any = false;
+  for (;;) {
+    const int c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      break;
+    }
+    any = true;
+    if (c == '\n') break;
+    if (line.size() < kMaxTraceLineBytes) {
+      line.push_back(static_cast<char>(c));
+    } else {
+      too_long = true;
+    }
+  }
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return any;
+}
+
+bool is_blank(std::string_view line) {
+  return line.find_first_not_of(" \t\r") == std::string_view::npos;
+}
+
+}  // namespace
+
+// -----------------------------------------------------------------------------------------------
+
+namespace {
+std::string trace_error_message(const std::string& file, std::size_t line, const std::string& field,
+                                const std::string& reason) {
+  std::string msg;
+  if (!file.empty()) msg += file + ":";
+  if (line > 0) msg += std::to_string(line) + ":";
+  if (!msg.empty()) msg += " ";
+  if (!field.empty()) msg += field + ": ";
+  return msg + reason;
+}
+}  // namespace
+
+TraceError::TraceError(std::string file, std::size_t line, std::string field,
+                       const std::string& reason)
+    : std::runtime_error(trace_error_message(file, line, field, reason)),
+      file_(std::move(file)),
+      line_(line),
+      field_(std::move(field)),
+      reason_(reason) {}
+
+std::string to_json_line(const TraceFrame& frame, const FieldGeometry* field_on_first_line) {
+  Json j = Json::object();
+  j["t"] = finite(frame.t, "t");
+  if (field_on_first_line != nullptr) j["field"] = field_json(*field_on_first_line);
+  if (frame.ball) {
+    const TraceBall& b = *frame.ball;
+    j["ball"] = Json{{"x", finite(b.x, "ball.x")},    {"y", finite(b.y, "ball.y")},
+                     {"z", finite(b.z, "ball.z")},    {"vx", finite(b.vx, "ball.vx")},
+                     {"vy", finite(b.vy, "ball.vy")}, {"vz", finite(b.vz, "ball.vz")}};
+  }
+  Json robots = Json::array();
+  for (std::size_t i = 0; i < frame.robots.size(); ++i) {
+    const TraceRobot& r = frame.robots[i];
+    const std::string path = indexed("robots", i);
+    robots.push_back(Json{{"team", std::string(to_string(r.team))},
+                          {"id", r.id},
+                          {"x", finite(r.x, path + ".x")},
+                          {"y", finite(r.y, path + ".y")},
+                          {"theta", finite(r.theta, path + ".theta")},
+                          {"vx", finite(r.vx, path + ".vx")},
+                          {"vy", finite(r.vy, path + ".vy")},
+                          {"omega", finite(r.omega, path + ".omega")},
+                          {"ball_contact", r.ball_contact}});
+  }
+  j["robots"] = std::move(robots);
+
+  const TraceReferee& ref = frame.referee;
+  Json referee = Json{{"stage", ref.stage},
+                      {"command", ref.command},
+                      {"blue_score", ref.blue_score},
+                      {"yellow_score", ref.yellow_score}};
+  if (ref.designated_position) {
+    referee["designated_position"] =
+        point_json(*ref.designated_position, "referee.designated_position");
+  }
+  if (ref.stage_time_left) {
+    referee["stage_time_left"] = finite(*ref.stage_time_left, "referee.stage_time_left");
+  }
+  j["referee"] = std::move(referee);
+
+  Json events = Json::array();
+  for (std::size_t i = 0; i < frame.events.size(); ++i) {
+    const TraceEvent& e = frame.events[i];
+    const std::string path = indexed("events", i);
+    Json ej = Json{{"type", e.type}, {"t", finite(e.t, path + ".t")}};
+    if (e.team) ej["team"] = std::string(to_string(*e.team));
+    if (e.id) ej["id"] = *e.id;
+    if (e.speed) ej["speed"] = finite(*e.speed, path + ".speed");
+    if (!e.detail.empty()) ej["detail"] = e.detail;
+    events.push_back(std::move(ej));
+  }
+  j["events"] = std::move(events);
+
+  if (!frame.blue_annotations.empty() || !frame.yellow_annotations.empty()) {
+    Json annotations = Json::object();
+    if (!frame.blue_annotations.empty()) {
+      annotations["blue"] = annotations_json(frame.blue_annotations, "annotations.blue");
+    }
+    if (!frame.yellow_annotations.empty()) {
+      annotations["yellow"] = annotations_json(frame.yellow_annotations, "annotations.yellow");
+    }
+    j["annotations"] = std::move(annotations);
+  }
+  return j.dump();
+}
+
+TraceFrame parse_json_line(std::string_view line, std::optional<FieldGeometry>* field) {
+  Json j;
+  try {
+    j = Json::parse(line.begin(), line.end());
+  } catch (const Json::exception& e) {
+    // Syntax errors and numbers out of range. nlohmann's message starts with
+    // "[json.exception.parse_error.101] "; keep what follows.
+    const std::string what = e.what();
+    const auto pos = what.find("] ");
+    fail("", "not a valid JSON object (" +
+                 (pos == std::string::npos ? what : what.substr(pos + 2)) + ")");
+  }
+  if (!j.is_object()) fail("", "expected a JSON object, got " + json_kind(j));
+
+  TraceFrame frame;
+  frame.t = read_number(j, "t", "");
+  if (const Json* f = find(j, "field")) {
+    FieldGeometry g = read_field(*f, "field");
+    if (field != nullptr) *field = g;
+  }
+  if (const Json* b = find(j, "ball")) frame.ball = read_ball(*b, "ball");
+  const Json& robots = expect_array(require(j, "robots", ""), "robots");
+  frame.robots.reserve(robots.size());
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    frame.robots.push_back(read_robot(robots[i], indexed("robots", i)));
+  }
+  frame.referee = read_referee(require(j, "referee", ""), "referee");
+  if (const Json* events = find(j, "events")) {
+    expect_array(*events, "events");
+    for (std::size_t i = 0; i < events->size(); ++i) {
+      frame.events.push_back(read_event((*events)[i], indexed("events", i)));
+    }
+  }
+  if (const Json* a = find(j, "annotations")) {
+    expect_object(*a, "annotations");
+    if (const Json* blue = find(*a, "blue")) {
+      frame.blue_annotations = read_annotations(*blue, "annotations.blue");
+    }
+    if (const Json* yellow = find(*a, "yellow")) {
+      frame.yellow_annotations = read_annotations(*yellow, "annotations.yellow");
+    }
+  }
+  return frame;
+}
+
+// -----------------------------------------------------------------------------------------------
+
+TraceWriter::TraceWriter(std::ostream& out, std::optional<FieldGeometry> field)
+    : out_(&out), name_("trace output"), field_(std::move(field)) {}
+
+TraceWriter::TraceWriter(const std::string& path, std::optional<FieldGeometry> field)
+    : file_(std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc)),
+      out_(file_.get()),
+      name_(path),
+      field_(std::move(field)) {
+  if (!*file_) throw std::runtime_error("cannot create trace file '" + path + "'");
+}
+
+void TraceWriter::write(const TraceFrame& frame) {
+  const FieldGeometry* field = (lines_ == 0 && field_) ? &*field_ : nullptr;
+  *out_ << to_json_line(frame, field) << '\n';
+  if (!*out_) throw std::runtime_error("cannot write to '" + name_ + "'");
+  ++lines_;
+}
+
+void TraceWriter::flush() {
+  out_->flush();
+  if (!*out_) throw std::runtime_error("cannot write to '" + name_ + "'");
+}
+
+TraceReader::TraceReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+  if (!in_) throw TraceError(path, 0, "", "cannot open the file");
+}
+
+bool TraceReader::next(TraceFrame& frame) {
+  std::string line;
+  bool too_long = false;
+  while (read_line_bounded(in_, line, too_long)) {
+    ++line_number_;
+    if (too_long) {
+      throw TraceError(path_, line_number_, "",
+                       "line longer than " + std::to_string(kMaxTraceLineBytes) + " bytes");
+    }
+    if (is_blank(line)) continue;
+    try {
+      frame = parse_json_line(line, &field_);
+    } catch (const TraceError& e) {
+      throw TraceError(path_, line_number_, e.field(), e.reason());
+    }
+    return true;
+  }
+  if (in_.bad()) throw TraceError(path_, line_number_, "", "read error");
+  return false;
+}
+
+Trace read_trace(const std::string& path) {
+  TraceReader reader(path);
+  Trace trace;
+  TraceFrame frame;
+  while (reader.next(frame)) trace.frames.push_back(std::move(frame));
+  trace.field = reader.field();
+  return trace;
+}
+
+}  // namespace susano
