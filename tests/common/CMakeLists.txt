@@ -5,3 +5,4 @@ susano_add_test(NAME common_tests
     field_geometry_test.cpp
     geometry_test.cpp
   LIBS susano_common)
+susano_add_test(NAME trace_tests SOURCES trace_test.cpp LIBS susano_common)
