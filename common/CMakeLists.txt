@@ -8,6 +8,7 @@ add_library(susano_common
   ball_model.cpp
   field_geometry.cpp
   geometry.cpp
+  referee_situation.cpp
   trace.cpp
 )
 target_include_directories(susano_common PUBLIC
