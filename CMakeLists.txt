@@ -39,7 +39,8 @@ set(SUSANO_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(common)
 add_subdirectory(sim)
-# ai/ and scenarios/ join the build with the issues that fill them.
+# ai/ joins the build with the issues that fill it.
+add_subdirectory(scenarios)
 add_subdirectory(renderings)
 add_subdirectory(cli)
 

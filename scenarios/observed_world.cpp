@@ -1,0 +1,152 @@
+#include "scenarios/observed_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/field_geometry_proto.h"
+
+namespace susano::scenarios {
+
+namespace {
+
+constexpr double kMetresPerMillimetre = 0.001;
+// Weight of the newest finite-difference velocity in the running average.
+constexpr double kVelocitySmoothing = 0.5;
+// Ticks closer than this [s] give no velocity (the same frame seen twice).
+constexpr double kMinVelocityInterval = 1e-4;
+// The ball is in play once it moved this far [m] from where it was at the command (rules).
+constexpr double kInPlayDistance = 0.05;
+
+bool becomes_running_when_kicked(GameSituation s) {
+  switch (s) {
+    case GameSituation::kOurKickoff:
+    case GameSituation::kTheirKickoff:
+    case GameSituation::kOurFreeKick:
+    case GameSituation::kTheirFreeKick:
+    case GameSituation::kOurPenalty:
+    case GameSituation::kTheirPenalty:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The latest frame of each camera among this tick's detections.
+std::vector<const SSL_DetectionFrame*> latest_per_camera(const Observation& observation) {
+  std::map<std::uint32_t, const SSL_DetectionFrame*> latest;
+  for (const SSL_DetectionFrame& frame : observation.detections) {
+    auto& slot = latest[frame.camera_id()];
+    if (slot == nullptr || frame.t_capture() >= slot->t_capture()) slot = &frame;
+  }
+  std::vector<const SSL_DetectionFrame*> frames;
+  for (const auto& [camera, frame] : latest) frames.push_back(frame);
+  return frames;
+}
+
+}  // namespace
+
+void ObservedWorld::update(const Observation& observation) {
+  const double dt = observation.time - time_;
+  time_ = observation.time;
+  if (observation.geometry) {
+    try {
+      field_ = from_geometry_data(*observation.geometry).field;
+    } catch (const std::exception&) {
+      // A bad geometry packet leaves the last good field in place.
+    }
+  }
+  if (observation.referee) referee_.update(*observation.referee);
+
+  const auto frames = latest_per_camera(observation);
+  if (frames.empty()) {  // nothing new this tick: keep the last picture
+    update_situation(observation);
+    return;
+  }
+
+  // Ball: the detection closest to where we last saw it, averaged over cameras.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int count = 0;
+  for (const SSL_DetectionFrame* frame : frames) {
+    const SSL_DetectionBall* best = nullptr;
+    double best_distance = 0.0;
+    for (const SSL_DetectionBall& b : frame->balls()) {
+      const Eigen::Vector2d p(b.x() * kMetresPerMillimetre, b.y() * kMetresPerMillimetre);
+      const double d = ball_ ? (p - ball_->position).norm() : 0.0;
+      if (best == nullptr || d < best_distance) {
+        best = &b;
+        best_distance = d;
+      }
+    }
+    if (best != nullptr) {
+      sum += Eigen::Vector2d(best->x(), best->y()) * kMetresPerMillimetre;
+      ++count;
+    }
+  }
+  if (count > 0) {
+    const Eigen::Vector2d position = sum / count;
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+    if (ball_ && dt > kMinVelocityInterval) {
+      velocity = kVelocitySmoothing * (position - ball_->position) / dt +
+                 (1.0 - kVelocitySmoothing) * ball_->velocity;
+    }
+    ball_ = SeenBall{position, velocity};
+  }
+
+  const bool own_blue = own_color_ == TeamColor::kBlue;
+  merge_robots(frames, own_blue, own_, dt);
+  merge_robots(frames, !own_blue, opponents_, dt);
+  update_situation(observation);
+}
+
+void ObservedWorld::update_situation(const Observation& observation) {
+  situation_ = referee_.situation();
+  if (!observation.referee) return;
+  if (observation.referee->command_counter() != command_counter_ || !ball_at_command_) {
+    command_counter_ = observation.referee->command_counter();
+    ball_at_command_.reset();
+    if (ball_) ball_at_command_ = ball_->position;
+  }
+  if (becomes_running_when_kicked(situation_) && ball_ && ball_at_command_ &&
+      (ball_->position - *ball_at_command_).norm() > kInPlayDistance) {
+    situation_ = GameSituation::kRunning;
+  }
+}
+
+void ObservedWorld::merge_robots(const std::vector<const SSL_DetectionFrame*>& frames, bool blue,
+                                 std::vector<SeenRobot>& robots, double dt) {
+  struct Sum {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Vector2d heading = Eigen::Vector2d::Zero();
+    int count = 0;
+  };
+  std::map<std::uint32_t, Sum> sums;
+  for (const SSL_DetectionFrame* frame : frames) {
+    for (const SSL_DetectionRobot& r : blue ? frame->robots_blue() : frame->robots_yellow()) {
+      if (!r.has_robot_id() || r.robot_id() > kMaxRobotId) continue;
+      Sum& s = sums[r.robot_id()];
+      s.position += Eigen::Vector2d(r.x(), r.y()) * kMetresPerMillimetre;
+      s.heading += Eigen::Vector2d(std::cos(r.orientation()), std::sin(r.orientation()));
+      ++s.count;
+    }
+  }
+  std::vector<SeenRobot> merged;
+  merged.reserve(sums.size());
+  const TeamColor team = blue ? TeamColor::kBlue : TeamColor::kYellow;
+  for (const auto& [id, s] : sums) {
+    SeenRobot robot;
+    robot.id = {team, id};
+    robot.position = s.position / s.count;
+    robot.orientation = std::atan2(s.heading.y(), s.heading.x());
+    const auto previous = std::find_if(robots.begin(), robots.end(),
+                                       [&](const SeenRobot& r) { return r.id.id == id; });
+    if (previous != robots.end() && dt > kMinVelocityInterval) {
+      robot.velocity = kVelocitySmoothing * (robot.position - previous->position) / dt +
+                       (1.0 - kVelocitySmoothing) * previous->velocity;
+    }
+    merged.push_back(robot);
+  }
+  robots.swap(merged);
+}
+
+}  // namespace susano::scenarios

@@ -1,0 +1,72 @@
+// The world as a scripted controller sees it: ball and robots merged from the detection frames of
+// all cameras, in metres, with velocities from successive frames. Deliberately simple (no
+// filtering beyond averaging); the AI has its own tracker.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/field_geometry.h"
+#include "common/ids.h"
+#include "common/observation.h"
+#include "common/referee_situation.h"
+
+namespace susano::scenarios {
+
+struct SeenBall {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m]
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
+};
+
+struct SeenRobot {
+  RobotId id;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m]
+  double orientation = 0.0;                             // [rad]
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
+};
+
+class ObservedWorld {
+ public:
+  explicit ObservedWorld(TeamColor own_color) : own_color_(own_color), referee_(own_color) {}
+
+  /// Takes this tick's observation: merges its frames, updates geometry and referee state.
+  void update(const Observation& observation);
+
+  double time() const { return time_; }
+  TeamColor own_color() const { return own_color_; }
+  const FieldGeometry& field() const { return field_; }
+  const std::optional<SeenBall>& ball() const { return ball_; }
+  /// Own and opponent robots, ordered by id.
+  const std::vector<SeenRobot>& own_robots() const { return own_; }
+  const std::vector<SeenRobot>& opponents() const { return opponents_; }
+  const RefereeSituationTracker& referee() const { return referee_; }
+  /// The referee's situation, except that a kickoff, free kick or penalty counts as running play
+  /// once the ball has moved 0.05 m (the rules' "in play"): the command itself stays unchanged.
+  GameSituation situation() const { return situation_; }
+
+  /// +1 when our goal is at positive x, -1 otherwise.
+  int own_side() const { return referee_.own_goal_on_positive_x() ? 1 : -1; }
+  Eigen::Vector2d own_goal() const { return field_.goal_center(own_side()); }
+  Eigen::Vector2d opponent_goal() const { return field_.goal_center(-own_side()); }
+
+ private:
+  void update_situation(const Observation& observation);
+  void merge_robots(const std::vector<const SSL_DetectionFrame*>& frames, bool blue,
+                    std::vector<SeenRobot>& robots, double dt);
+
+  TeamColor own_color_;
+  double time_ = 0.0;
+  FieldGeometry field_ = FieldGeometry::division_b();
+  std::optional<SeenBall> ball_;
+  std::vector<SeenRobot> own_;
+  std::vector<SeenRobot> opponents_;
+  RefereeSituationTracker referee_;
+  GameSituation situation_ = GameSituation::kHalt;
+  std::uint32_t command_counter_ = 0;
+  std::optional<Eigen::Vector2d> ball_at_command_;  // where the ball was when the command came
+};
+
+}  // namespace susano::scenarios

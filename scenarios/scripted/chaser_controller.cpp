@@ -1,0 +1,186 @@
+#include "scenarios/scripted/chaser_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/geometry.h"
+
+namespace susano::scenarios {
+
+namespace {
+
+// Distance [m] from the robot's centre to the centre of a ball on its front (0.075 + 0.0215).
+constexpr double kBallOnFront = 0.0965;
+// The keeper stands this far [m] in front of its goal line.
+constexpr double kKeeperDepth = 0.15;
+// At kickoff the kicker waits this far [m] behind the ball, in its own half.
+constexpr double kKickoffWait = 0.3;
+// Field robots spread around the ball on an arc at STOP and free kicks [rad between robots].
+constexpr double kSpreadAngle = 0.5;
+// A slow ball [m/s] in our defense area is the keeper's to clear.
+constexpr double kKeeperClearSpeed = 0.5;
+
+RobotCommand velocity_command(std::uint32_t id, const GlobalVelocity& v) {
+  RobotCommand c;
+  c.id = id;
+  c.move = v;
+  return c;
+}
+
+}  // namespace
+
+ChaserController::ChaserController(TeamColor team, ChaserParams params)
+    : world_(team), params_(params) {}
+
+RobotCommand ChaserController::hold_position(const SeenRobot& robot, Eigen::Vector2d target,
+                                             double speed) const {
+  MotionLimits limits = params_.motion;
+  limits.max_speed = std::min(limits.max_speed, speed);
+  target = inside_field(world_.field(), target, world_.field().max_robot_radius);
+  const Eigen::Vector2d face = world_.ball() ? world_.ball()->position : world_.opponent_goal();
+  return velocity_command(robot.id.id,
+                          move_to(robot, target, angle_of(face - robot.position), limits));
+}
+
+RobotCommand ChaserController::kick_ball_towards(const SeenRobot& robot,
+                                                 const Eigen::Vector2d& ball,
+                                                 const Eigen::Vector2d& aim) const {
+  const Eigen::Vector2d direction = (aim - ball).normalized();
+  const double heading = angle_of(direction);
+  const Eigen::Vector2d from_ball = robot.position - ball;
+  const double behind = -from_ball.dot(direction);  // how far behind the ball along the kick line
+  const double lateral = std::abs(cross(direction, from_ball));
+  const double heading_error = std::abs(normalize_angle(heading - robot.orientation));
+
+  RobotCommand c;
+  c.id = robot.id.id;
+  if (behind > 0.0 && lateral < params_.lateral_tolerance &&
+      heading_error < params_.alignment_tolerance) {
+    // Lined up: drive through the ball with the kicker armed.
+    c.move = move_to(robot, ball + direction * kBallOnFront, heading, params_.motion);
+    c.kick_speed = params_.kick_speed;
+    return c;
+  }
+  Eigen::Vector2d target = ball - direction * (kBallOnFront + params_.approach_distance);
+  if (behind < kBallOnFront) {
+    // On the wrong side: go round the ball rather than through it.
+    const Eigen::Vector2d side = perpendicular(direction);
+    const double sign = cross(direction, from_ball) >= 0.0 ? 1.0 : -1.0;
+    target = ball + sign * side * (2.0 * kBallOnFront) - direction * kBallOnFront;
+  }
+  target = outside_defense_areas(world_.field(), target, params_.defense_margin);
+  c.move = move_to(robot, target, heading, params_.motion);
+  return c;
+}
+
+RobotCommand ChaserController::keeper(const SeenRobot& robot) const {
+  const FieldGeometry& field = world_.field();
+  const int side = world_.own_side();
+  const Eigen::Vector2d goal = world_.own_goal();
+  Eigen::Vector2d target(goal.x() - side * kKeeperDepth, 0.0);
+  if (world_.ball()) {
+    const SeenBall& ball = *world_.ball();
+    const GameSituation s = world_.situation();
+    const bool play = s == GameSituation::kRunning || s == GameSituation::kOurFreeKick;
+    if (play && field.in_defense_area(side, ball.position) &&
+        ball.velocity.norm() < kKeeperClearSpeed) {
+      return kick_ball_towards(robot, ball.position, world_.opponent_goal());
+    }
+    target.y() = std::clamp(ball.position.y(), -field.goal_width / 2.0, field.goal_width / 2.0);
+  }
+  const double heading = side > 0 ? kPi : 0.0;
+  return velocity_command(robot.id.id, move_to(robot, target, heading, params_.motion));
+}
+
+void ChaserController::tick(const Observation& observation, TeamCommand& command) {
+  world_.update(observation);
+  const GameSituation situation = world_.situation();
+  const std::uint32_t keeper_id = world_.referee().own_goalkeeper();
+  const auto& robots = world_.own_robots();
+  command.annotations.strategy = "chaser";
+
+  if (situation == GameSituation::kHalt || situation == GameSituation::kTimeout ||
+      !world_.ball()) {
+    for (const SeenRobot& r : robots) command.robots.push_back(velocity_command(r.id.id, {}));
+    return;
+  }
+  const Eigen::Vector2d ball = world_.ball()->position;
+  const Eigen::Vector2d own_goal = world_.own_goal();
+  const int side = world_.own_side();
+
+  // The field robot closest to the ball takes kickoffs, free kicks and penalties.
+  const SeenRobot* closest = nullptr;
+  double closest_distance = std::numeric_limits<double>::infinity();
+  for (const SeenRobot& r : robots) {
+    if (r.id.id == keeper_id) continue;
+    const double d = (r.position - ball).norm();
+    if (d < closest_distance) {
+      closest_distance = d;
+      closest = &r;
+    }
+  }
+
+  int spread_index = 0;
+  for (const SeenRobot& robot : robots) {
+    if (robot.id.id == keeper_id) {
+      command.robots.push_back(keeper(robot));
+      continue;
+    }
+    const bool taker = &robot == closest;
+    // A place around the ball on our side, each robot at its own angle.
+    const double angle = angle_of(own_goal - ball) +
+                         kSpreadAngle * ((spread_index + 1) / 2) * (spread_index % 2 ? 1 : -1);
+    ++spread_index;
+    const Eigen::Vector2d around_ball = ball + params_.stop_distance * unit_vector(angle);
+    const Eigen::Vector2d waiting = outside_defense_areas(
+        world_.field(), around_ball, params_.defense_margin);
+
+    switch (situation) {
+      case GameSituation::kRunning:
+        command.robots.push_back(kick_ball_towards(robot, ball, world_.opponent_goal()));
+        break;
+      case GameSituation::kOurKickoff:
+      case GameSituation::kOurFreeKick:
+      case GameSituation::kOurPenalty:
+        if (taker) {
+          command.robots.push_back(kick_ball_towards(robot, ball, world_.opponent_goal()));
+        } else {
+          command.robots.push_back(hold_position(robot, waiting, params_.motion.max_speed));
+        }
+        break;
+      case GameSituation::kOurKickoffPrepare:
+      case GameSituation::kTheirKickoffPrepare: {
+        // Own half, outside the centre circle; our taker waits just behind the ball.
+        Eigen::Vector2d spot = waiting;
+        if (taker && situation == GameSituation::kOurKickoffPrepare) {
+          spot = ball + Eigen::Vector2d(side * kKickoffWait, 0.0);
+        } else {
+          spot = away_from(ball, spot, world_.field().center_circle_radius + params_.stop_distance);
+          spot.x() = side * std::max(side * spot.x(), world_.field().max_robot_radius);
+        }
+        command.robots.push_back(hold_position(robot, spot, params_.motion.max_speed));
+        break;
+      }
+      case GameSituation::kOurPenaltyPrepare:
+      case GameSituation::kTheirPenaltyPrepare:
+      case GameSituation::kTheirPenalty: {
+        // Everyone but the kicker 1 m behind the ball (rules), on our side of it.
+        Eigen::Vector2d spot = waiting;
+        if (taker && situation == GameSituation::kOurPenaltyPrepare) {
+          spot = ball + (own_goal - ball).normalized() * (kBallOnFront + params_.approach_distance);
+        } else {
+          spot.x() = ball.x() + side * 1.2;
+        }
+        command.robots.push_back(hold_position(robot, spot, params_.motion.max_speed));
+        break;
+      }
+      default:
+        // STOP, their kickoff or free kick, placements: keep away from the ball, slowly.
+        command.robots.push_back(hold_position(robot, waiting, params_.stop_speed));
+        break;
+    }
+  }
+}
+
+}  // namespace susano::scenarios
