@@ -16,8 +16,10 @@ namespace susano {
 struct StraightTwoPhaseParams {
   double acc_slide = 2.79;  // [m/s^2] deceleration while sliding (A_f)
   double acc_roll = 0.33;   // [m/s^2] deceleration while rolling (A_s)
-  double k_switch =
-      0.70;  // sliding ends when the speed falls to k_switch times the phase's start speed
+  /// Sliding ends when the speed falls to k_switch times the phase's start speed.
+  double k_switch = 0.70;
+
+  bool operator==(const StraightTwoPhaseParams&) const = default;
 };
 
 /// SSL_BallModelChipFixedLoss: velocity factors applied at each touchdown of a chipped ball.
@@ -25,6 +27,8 @@ struct ChipFixedLossParams {
   double damping_xy_first_hop = 0.6;   // v_xy factor at the first touchdown
   double damping_xy_other_hops = 0.6;  // v_xy factor at later touchdowns
   double damping_z = 0.7;              // v_z factor at every touchdown
+
+  bool operator==(const ChipFixedLossParams&) const = default;
 };
 
 /// Everything the ball model needs. Presets are named after their sources.
@@ -35,6 +39,8 @@ struct BallModelParams {
   double stop_speed = 0.01;      // [m/s] below this the ball stops (settles into the carpet)
   double min_hop_height = 0.01;  // [m] a hop that would stay lower than this becomes rolling
   double gravity = 9.81;         // [m/s^2]
+
+  bool operator==(const BallModelParams&) const = default;
 };
 
 namespace ball_presets {

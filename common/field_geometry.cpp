@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 namespace susano {
 
@@ -51,6 +53,18 @@ FieldGeometry common_values(Division division) {
   return g;
 }
 
+// Plausibility bounds for field_geometry_problem [m]: wide enough for any venue (rules allow 10%
+// per dimension) and for test fields, narrow enough to catch millimetres read as metres or the
+// reverse.
+constexpr double kPlausibleMinFieldSize = 1.0;      // field_length and field_width
+constexpr double kPlausibleMaxFieldSize = 50.0;     // field_length, field_width, boundary widths
+constexpr double kPlausibleMaxGoalSize = 1.0;       // goal_depth, goal_height (rules: 0.18, 0.16)
+constexpr double kPlausibleMaxLineThickness = 0.1;  // rules: 0.01
+constexpr double kPlausibleMaxWallThickness = 0.5;  // rules: 0.02
+constexpr double kPlausibleMaxBallRadius = 0.2;     // rules: 0.0215
+constexpr double kPlausibleMaxRobotRadius = 1.0;    // rules: 0.09
+constexpr int kPlausibleMaxRobotsPerTeam = static_cast<int>(kMaxRobotId) + 1;  // ids 0..15
+
 /// True when `p` is within `margin` (Euclidean) of the rectangle [x0, x1] x [y0, y1], or, for a
 /// negative margin, at least -margin inside it.
 bool in_rectangle(const Eigen::Vector2d& p, double x0, double x1, double y0, double y1,
@@ -64,7 +78,68 @@ bool in_rectangle(const Eigen::Vector2d& p, double x0, double x1, double y0, dou
   return dx * dx + dy * dy <= margin * margin;
 }
 
+/// `x` in the shortest form that reads back to it ("50", "0.1").
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
 }  // namespace
+
+std::optional<FieldGeometryProblem> field_geometry_problem(const FieldGeometry& g) {
+  // Each check names the member, the interval it must lie in and, for limits that depend on
+  // other members, which ones.
+  struct Check {
+    const char* field;
+    double value;
+    bool open_low;  // (lo, ... instead of [lo, ...
+    double lo;
+    double hi;
+    bool open_high;       // ..., hi) instead of ..., hi]
+    const char* hi_name;  // shown instead of the number when the limit is another member
+  };
+  const Check checks[] = {
+      {"field_length", g.field_length, false, kPlausibleMinFieldSize, kPlausibleMaxFieldSize, false,
+       nullptr},
+      {"field_width", g.field_width, false, kPlausibleMinFieldSize, kPlausibleMaxFieldSize, false,
+       nullptr},
+      {"boundary_width", g.boundary_width, false, 0.0, kPlausibleMaxFieldSize, false, nullptr},
+      {"boundary_width_goal_line", g.boundary_width_goal_line, false, 0.0, kPlausibleMaxFieldSize,
+       false, nullptr},
+      {"goal_width", g.goal_width, true, 0.0, g.field_width, false, "field_width"},
+      {"goal_depth", g.goal_depth, true, 0.0, kPlausibleMaxGoalSize, false, nullptr},
+      {"goal_height", g.goal_height, true, 0.0, kPlausibleMaxGoalSize, false, nullptr},
+      {"goal_wall_thickness", g.goal_wall_thickness, true, 0.0, kPlausibleMaxWallThickness, false,
+       nullptr},
+      {"defense_area_depth", g.defense_area_depth, true, 0.0, g.half_length(), true,
+       "field_length / 2"},
+      {"defense_area_width", g.defense_area_width, true, 0.0, g.field_width, false, "field_width"},
+      {"goal_center_to_penalty_mark", g.goal_center_to_penalty_mark, true, 0.0, g.field_length,
+       true, "field_length"},
+      {"center_circle_radius", g.center_circle_radius, true, 0.0,
+       std::min(g.half_length(), g.half_width()), false, "half the field's width and length"},
+      {"line_thickness", g.line_thickness, true, 0.0, kPlausibleMaxLineThickness, false, nullptr},
+      {"ball_radius", g.ball_radius, true, 0.0, kPlausibleMaxBallRadius, false, nullptr},
+      {"max_robot_radius", g.max_robot_radius, true, 0.0, kPlausibleMaxRobotRadius, false, nullptr},
+  };
+  for (const Check& c : checks) {
+    // Written so that NaN fails.
+    const bool above = c.open_low ? c.value > c.lo : c.value >= c.lo;
+    const bool below = c.open_high ? c.value < c.hi : c.value <= c.hi;
+    if (above && below) continue;
+    const std::string expected =
+        std::string("a length in ") + (c.open_low ? "(" : "[") + number_text(c.lo) + ", " +
+        (c.hi_name ? std::string(c.hi_name) : number_text(c.hi)) + (c.open_high ? ")" : "]") + " m";
+    return FieldGeometryProblem{c.field, expected, c.value};
+  }
+  if (g.max_robots_per_team < 1 || g.max_robots_per_team > kPlausibleMaxRobotsPerTeam) {
+    return FieldGeometryProblem{
+        "max_robots_per_team", "a count in [1, " + std::to_string(kPlausibleMaxRobotsPerTeam) + "]",
+        static_cast<double>(g.max_robots_per_team)};
+  }
+  return std::nullopt;
+}
 
 FieldGeometry FieldGeometry::division_a() {
   FieldGeometry g = common_values(Division::kA);

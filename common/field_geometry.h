@@ -2,6 +2,9 @@
 // derived points and areas, and conversion to and from SSL_GeometryData.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include <Eigen/Core>
 
 #include "common/ids.h"
@@ -56,6 +59,20 @@ struct FieldGeometry {
   /// goal line to the penalty stretch with its lines, grown by `margin` [m] as for in_field
   /// (a positive margin also reaches behind the goal line).
   bool in_defense_area(int sign, const Eigen::Vector2d& p, double margin = 0.0) const;
+
+  bool operator==(const FieldGeometry&) const = default;
 };
+
+/// What is wrong with a FieldGeometry: the member's name and what was expected.
+struct FieldGeometryProblem {
+  std::string field;     // member name, e.g. "defense_area_depth"
+  std::string expected;  // e.g. "a length in (0, field_length / 2) [m]"
+  double value = 0.0;    // the offending value [m] (a count for max_robots_per_team)
+};
+
+/// Nothing when `geometry` is usable, else its first problem: every size finite and positive
+/// (boundary widths may be 0), within plausible bounds that catch unit mix-ups (a field of 1 to
+/// 50 m, a ball under 0.2 m, ...), and consistent (goal and defense area fit the field).
+std::optional<FieldGeometryProblem> field_geometry_problem(const FieldGeometry& geometry);
 
 }  // namespace susano

@@ -1,6 +1,8 @@
 // Tests of common/field_geometry: the division presets of PHYSICS.md section 1 and the area tests.
 #include "common/field_geometry.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace susano {
@@ -99,6 +101,55 @@ TEST(FieldGeometryAreas, DefenseArea) {
   EXPECT_TRUE(g.in_defense_area(1, {3.495 - 0.11, 1.005 + 0.16}, 0.2));   // hypot = 0.194
   EXPECT_TRUE(g.in_defense_area(1, {4.0, 0.0}, -0.4));
   EXPECT_FALSE(g.in_defense_area(1, {3.7, 0.0}, -0.4));
+}
+
+TEST(FieldGeometryProblems, PresetsAreValid) {
+  EXPECT_FALSE(field_geometry_problem(FieldGeometry::division_a()));
+  EXPECT_FALSE(field_geometry_problem(FieldGeometry::division_b()));
+  EXPECT_FALSE(field_geometry_problem(FieldGeometry{}));
+}
+
+TEST(FieldGeometryProblems, NameTheMember) {
+  const auto problem_with = [](auto change) {
+    FieldGeometry g = FieldGeometry::division_a();
+    change(g);
+    return field_geometry_problem(g);
+  };
+  auto p = problem_with([](FieldGeometry& g) { g.field_length = -12.0; });
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "field_length");
+  EXPECT_DOUBLE_EQ(p->value, -12.0);
+  EXPECT_EQ(p->expected, "a length in [1, 50] m");
+
+  p = problem_with([](FieldGeometry& g) { g.field_width = 9000.0; });  // millimetres as metres
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "field_width");
+
+  p = problem_with([](FieldGeometry& g) { g.goal_depth = 0.0; });
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "goal_depth");
+
+  p = problem_with([](FieldGeometry& g) { g.ball_radius = std::nan(""); });
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "ball_radius");
+
+  p = problem_with([](FieldGeometry& g) { g.defense_area_depth = 6.0; });  // half the field
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "defense_area_depth");
+  EXPECT_EQ(p->expected, "a length in (0, field_length / 2) m");
+
+  p = problem_with([](FieldGeometry& g) { g.goal_width = 9.5; });
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "goal_width");
+
+  p = problem_with([](FieldGeometry& g) { g.boundary_width = -0.1; });
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "boundary_width");
+  EXPECT_FALSE(problem_with([](FieldGeometry& g) { g.boundary_width = 0.0; }));
+
+  p = problem_with([](FieldGeometry& g) { g.max_robots_per_team = 17; });
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "max_robots_per_team");
 }
 
 }  // namespace
