@@ -7,6 +7,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version
 add_library(susano_common
   ball_model.cpp
   field_geometry.cpp
+  field_geometry_proto.cpp
   geometry.cpp
 )
 target_include_directories(susano_common PUBLIC

@@ -2,6 +2,7 @@
 susano_add_test(NAME common_tests
   SOURCES
     ball_model_test.cpp
+    field_geometry_proto_test.cpp
     field_geometry_test.cpp
     geometry_test.cpp
   LIBS susano_common)
