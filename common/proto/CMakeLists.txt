@@ -32,7 +32,10 @@ set(SUSANO_PROTO_FILES
 
 add_library(susano_proto ${SUSANO_PROTO_FILES})
 target_link_libraries(susano_proto PUBLIC protobuf::libprotobuf)
-target_include_directories(susano_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+# The generated code uses its own [[deprecated]] enum values (e.g. Referee's INDIRECT_FREE_YELLOW):
+# no deprecation warnings when compiling it, and SYSTEM so that files including it get none.
+target_include_directories(susano_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(susano_proto PRIVATE -Wno-deprecated-declarations)
 protobuf_generate(
   TARGET susano_proto
   LANGUAGE cpp

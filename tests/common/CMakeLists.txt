@@ -1,1 +1,5 @@
 # Tests of common/.
+
+# SSL wire protocols: exact bytes, and the descriptor pool against common/proto/PROTOCOLS.md.
+susano_add_test(NAME proto_wire_test SOURCES proto_wire_test.cpp LIBS susano_proto)
+susano_add_test(NAME proto_descriptor_test SOURCES proto_descriptor_test.cpp LIBS susano_proto)
