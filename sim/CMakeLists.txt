@@ -11,6 +11,8 @@ add_library(susano_sim
   robot_body.cpp
   sim_config.cpp
   simulator.cpp
+  vision.cpp
+  vision_geometry.cpp
   vision_realism.cpp
   wheel_kinematics.cpp
 )

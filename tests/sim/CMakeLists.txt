@@ -16,4 +16,5 @@ susano_add_test(NAME sim_vision_tests
     packet_delay_queue_test.cpp
     random_test.cpp
     vision_realism_test.cpp
+    vision_test.cpp
   LIBS susano_sim)
