@@ -22,6 +22,6 @@ target_link_libraries(susano_sim
 
 if(SUSANO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(sim_benchmark bench/step_benchmark.cpp)
+  add_executable(sim_benchmark bench/step_benchmark.cpp bench/vision_benchmark.cpp)
   target_link_libraries(sim_benchmark PRIVATE susano_sim benchmark::benchmark susano_warnings)
 endif()
