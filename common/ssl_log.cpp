@@ -50,10 +50,12 @@ std::int64_t get_int64(const unsigned char* in) {
   return static_cast<std::int64_t>(get_big_endian(in, kInt64Size));
 }
 
+// The value with its four bytes in the opposite order (what a little-endian writer produces).
 std::int32_t byte_swapped(std::int32_t value) {
-  const auto bits = static_cast<std::uint32_t>(value);
-  return static_cast<std::int32_t>(((bits & 0xFFU) << 24) | ((bits & 0xFF00U) << 8) |
-                                   ((bits >> 8) & 0xFF00U) | (bits >> 24));
+  std::array<unsigned char, kInt32Size> bytes{};
+  put_big_endian(static_cast<std::uint32_t>(value), bytes, 0, kInt32Size);
+  std::reverse(bytes.begin(), bytes.end());
+  return get_int32(bytes.data());
 }
 
 // The bytes as text a human can read: printable ASCII as is, everything else as \xNN.
