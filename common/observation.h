@@ -21,6 +21,9 @@ struct Observation {
   std::vector<SSL_DetectionFrame> detections;
   /// The latest geometry packet, once one has been received.
   std::optional<SSL_GeometryData> geometry;
+  /// True on the ticks at which a new geometry packet arrived, so that a controller need not
+  /// re-read an unchanged one.
+  bool geometry_is_new = false;
   /// The latest referee message, once one has been received.
   std::optional<Referee> referee;
 };

@@ -49,9 +49,10 @@ std::vector<const SSL_DetectionFrame*> latest_per_camera(const Observation& obse
 void ObservedWorld::update(const Observation& observation) {
   const double dt = observation.time - time_;
   time_ = observation.time;
-  if (observation.geometry) {
+  if (observation.geometry && (observation.geometry_is_new || !field_from_packet_)) {
     try {
       field_ = from_geometry_data(*observation.geometry).field;
+      field_from_packet_ = true;
     } catch (const std::exception&) {
       // A bad geometry packet leaves the last good field in place.
     }

@@ -60,6 +60,7 @@ class ObservedWorld {
   TeamColor own_color_;
   double time_ = 0.0;
   FieldGeometry field_ = FieldGeometry::division_b();
+  bool field_from_packet_ = false;
   std::optional<SeenBall> ball_;
   std::vector<SeenRobot> own_;
   std::vector<SeenRobot> opponents_;
