@@ -1,17 +1,159 @@
-// `susano match`: placeholder until its issue lands.
+// `susano match`: plays a match headless and prints its summary; optionally writes a trace, an
+// SSL log file and rendered frames.
+#include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "cli/match_rendering.h"
+#include "scenarios/scripted/controller_registry.h"
+#include "sim/log_recorder.h"
+#include "sim/match.h"
+#include "sim/trace_recorder.h"
+#include "sim/vision_realism.h"
 
 namespace susano::cli {
 
+namespace {
+
+struct MatchOptions {
+  std::string division = "B";
+  std::string blue = "chaser";
+  std::string yellow = "chaser";
+  double duration = 60.0;          // [s]
+  double half = 300.0;             // [s]
+  std::uint64_t seed = 1;
+  std::string realism = "none";
+  std::string trace;
+  std::string log;
+  std::string render;
+  int render_every = 1;
+  std::string render_size = "1280x960";
+  bool json = false;
+};
+
+void print_summary(const sim::MatchSummary& s, const MatchOptions& o, double wall_seconds) {
+  const double factor = wall_seconds > 0.0 ? s.sim_seconds / wall_seconds : 0.0;
+  std::printf("Division %s, %s (blue) vs %s (yellow), seed %llu\n", o.division.c_str(),
+              o.blue.c_str(), o.yellow.c_str(), static_cast<unsigned long long>(o.seed));
+  std::printf("score: blue %u - %u yellow   (%s)\n", s.blue_score, s.yellow_score,
+              s.final_stage.c_str());
+  std::printf("kicks %d, touches %d\n", s.kicks, s.touches);
+  std::printf("game events:%s\n", s.events.empty() ? " none" : "");
+  for (const auto& [type, count] : s.events) std::printf("  %-40s %d\n", type.c_str(), count);
+  if (s.command_errors > 0) std::printf("rejected robot commands: %d\n", s.command_errors);
+  std::printf("simulated %.1f s in %.2f s of wall time: %.0f times real time\n", s.sim_seconds,
+              wall_seconds, factor);
+}
+
+void print_json(const sim::MatchSummary& s, const MatchOptions& o, double wall_seconds) {
+  nlohmann::ordered_json j;
+  j["score"] = {{"blue", s.blue_score}, {"yellow", s.yellow_score}};
+  j["events"] = nlohmann::ordered_json::object();
+  for (const auto& [type, count] : s.events) j["events"][type] = count;
+  j["kicks"] = s.kicks;
+  j["touches"] = s.touches;
+  j["command_errors"] = s.command_errors;
+  j["sim_seconds"] = s.sim_seconds;
+  j["wall_seconds"] = wall_seconds;
+  j["realtime_factor"] = wall_seconds > 0.0 ? s.sim_seconds / wall_seconds : 0.0;
+  j["seed"] = o.seed;
+  j["division"] = o.division;
+  j["blue"] = o.blue;
+  j["yellow"] = o.yellow;
+  j["final_stage"] = s.final_stage;
+  char hash[19];
+  std::snprintf(hash, sizeof hash, "0x%016llx", static_cast<unsigned long long>(s.trace_hash));
+  j["trace_hash"] = hash;
+  std::cout << j.dump() << "\n";
+}
+
+int run_match(const MatchOptions& o) {
+  const Division division = *division_from_string(o.division);
+  sim::MatchConfig config = sim::MatchConfig::for_division(division);
+  config.duration = o.duration;
+  config.seed = o.seed;
+  config.referee.half_duration = o.half;
+  config.realism = *sim::realism_preset(o.realism);
+  config.referee.teams[0].name = o.blue;
+  config.referee.teams[1].name = o.yellow;
+
+  auto blue = scenarios::make_controller(o.blue, TeamColor::kBlue);
+  auto yellow = scenarios::make_controller(o.yellow, TeamColor::kYellow);
+  sim::Match match(config, *blue, *yellow);
+
+  std::optional<sim::TraceRecorder> trace;
+  std::optional<sim::LogRecorder> log;
+  std::unique_ptr<sim::MatchObserver> renderer;
+  try {
+    if (!o.trace.empty()) match.add_observer(trace.emplace(o.trace, match.geometry()));
+    if (!o.log.empty()) match.add_observer(log.emplace(o.log));
+    if (!o.render.empty()) {
+      renderer = make_match_renderer(o.render, o.render_every, o.render_size, match.geometry());
+      match.add_observer(*renderer);
+    }
+  } catch (const CLI::Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "susano match: " << e.what() << "\n";
+    return kExitFailure;
+  }
+
+  const auto start = std::chrono::steady_clock::now();  // wall time for the report only
+  const sim::MatchSummary summary = match.run();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.json) {
+    print_json(summary, o, wall);
+  } else {
+    print_summary(summary, o, wall);
+  }
+  return 0;
+}
+
+}  // namespace
+
 void add_match_command(CLI::App& app, int& exit_code) {
-  CLI::App* sub = app.add_subcommand("match", "(not in this version yet)");
-  sub->allow_extras();
-  sub->callback([&exit_code] {
-    std::cerr << "susano match: not available in this version of Susano yet\n";
-    exit_code = kExitFailure;
-  });
+  auto o = std::make_shared<MatchOptions>();
+  CLI::App* sub = app.add_subcommand("match", "Play a match headless and print its summary");
+  std::vector<std::string> controllers;
+  for (std::string_view name : scenarios::controller_names()) controllers.emplace_back(name);
+  sub->add_option("--division", o->division, "Field and team size: A or B")
+      ->check(CLI::IsMember({"A", "B"}))
+      ->capture_default_str();
+  sub->add_option("--blue", o->blue, "Controller of the blue team")
+      ->check(CLI::IsMember(controllers))
+      ->capture_default_str();
+  sub->add_option("--yellow", o->yellow, "Controller of the yellow team")
+      ->check(CLI::IsMember(controllers))
+      ->capture_default_str();
+  sub->add_option("--duration", o->duration, "Simulated time to play [s]")
+      ->check(CLI::Range(0.001, 36000.0))
+      ->capture_default_str();
+  sub->add_option("--half", o->half, "Length of a half [s]")
+      ->check(CLI::Range(1.0, 3600.0))
+      ->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed of every random choice (vision noise)")
+      ->capture_default_str();
+  std::vector<std::string> realisms;
+  for (std::string_view name : sim::realism_preset_names()) realisms.emplace_back(name);
+  sub->add_option("--realism", o->realism, "Vision realism preset")
+      ->check(CLI::IsMember(realisms))
+      ->capture_default_str();
+  sub->add_option("--trace", o->trace, "Write a JSON Lines trace of the ground truth to FILE");
+  sub->add_option("--log", o->log, "Write an SSL log file (vision and referee) to FILE");
+  sub->add_option("--render", o->render, "Render PNG frames into DIR while playing");
+  sub->add_option("--render-every", o->render_every, "Render every Nth tick")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--render-size", o->render_size, "Frame size WxH")->capture_default_str();
+  sub->add_flag("--json", o->json, "Print the summary as one JSON object");
+  sub->callback([o, &exit_code] { exit_code = run_match(*o); });
 }
 
 }  // namespace susano::cli

@@ -1,0 +1,215 @@
+#include "sim/match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/camera.h"
+
+namespace susano::sim {
+
+namespace {
+
+// Robots line up this far [m] from the halfway line before the first kickoff...
+constexpr double kKickoffLineGap = 0.35;
+// ... and this far apart [m].
+constexpr double kKickoffSpacing = 0.45;
+// The keeper starts this far [m] in front of its goal line.
+constexpr double kKeeperStartDepth = 0.15;
+
+void fold_hash(std::uint64_t& hash, std::uint64_t value) {
+  constexpr std::uint64_t kMix = 0x9e3779b97f4a7c15ull;
+  hash ^= value + kMix + (hash << 6) + (hash >> 2);
+}
+
+}  // namespace
+
+MatchConfig MatchConfig::for_division(Division division) {
+  MatchConfig config;
+  config.sim = SimConfig::for_division(division);
+  config.referee.geometry = config.sim.geometry;
+  config.referee.rules = RuleParams::for_division(division);
+  return config;
+}
+
+std::optional<std::string> MatchConfig::validate() const {
+  if (auto problem = sim.validate()) return problem;
+  if (steps_per_tick < 1) return std::string("steps_per_tick must be at least 1");
+  if (!std::isfinite(duration) || duration <= 0.0) {
+    return std::string("duration must be positive and finite");
+  }
+  if (robots_per_team > static_cast<int>(kMaxRobotId) + 1 || robots_per_team < -1) {
+    return "robots_per_team must be between 0 and " + std::to_string(kMaxRobotId + 1);
+  }
+  return std::nullopt;
+}
+
+Match::Match(MatchConfig config, Controller& blue, Controller& yellow)
+    : config_([&] {
+        if (auto problem = config.validate()) throw std::invalid_argument("match: " + *problem);
+        config.referee.geometry = config.sim.geometry;
+        return config;
+      }()),
+      simulator_(config_.sim),
+      vision_(default_cameras(config_.sim.geometry, config_.sim.geometry.division),
+              config_.realism, config_.sim.geometry, config_.sim.ball_model, config_.seed,
+              VisionOptions{config_.sim.robot_specs}),
+      referee_(config_.referee),
+      blue_(blue),
+      yellow_(yellow) {
+  tick_events_.reserve(256);
+  place_robots_for_kickoff();
+}
+
+void Match::place_robots_for_kickoff() {
+  const FieldGeometry& g = config_.sim.geometry;
+  const int count =
+      config_.robots_per_team < 0 ? g.max_robots_per_team : config_.robots_per_team;
+  for (TeamColor team : kTeamColors) {
+    const bool blue = team == TeamColor::kBlue;
+    const int side = (blue == config_.referee.blue_on_positive_half) ? 1 : -1;
+    const std::uint32_t keeper = config_.referee.teams[static_cast<int>(team)].goalkeeper;
+    int placed = 0;
+    int field_robots = 0;
+    for (std::uint32_t id = 0; id <= kMaxRobotId && placed < count; ++id) {
+      RobotTeleport t;
+      t.id = {team, id};
+      t.present = true;
+      t.orientation = side > 0 ? 3.14159265358979 : 0.0;
+      if (id == keeper) {
+        t.x = side * (g.half_length() - kKeeperStartDepth);
+        t.y = 0.0;
+      } else {
+        // Rows parallel to the halfway line, filling the own half from the middle outwards.
+        const int slot = field_robots++;
+        const int per_row = std::max(1, static_cast<int>(g.field_width / kKickoffSpacing) - 2);
+        const int row = slot / per_row;
+        const int column = slot % per_row;
+        const double offset = ((column + 1) / 2) * kKickoffSpacing * (column % 2 ? 1.0 : -1.0);
+        t.x = side * (kKickoffLineGap + g.center_circle_radius + row * kKickoffSpacing);
+        t.y = std::clamp(offset, -g.half_width() + g.max_robot_radius,
+                         g.half_width() - g.max_robot_radius);
+      }
+      if (auto error = simulator_.teleport_robot(t)) throw std::logic_error(error->message);
+      ++placed;
+    }
+  }
+}
+
+bool Match::finished() const {
+  return ended_ || simulator_.time() >= config_.duration - 1e-9 ||
+         referee_.message().stage() == Referee_Stage_POST_GAME;
+}
+
+void Match::build_observation(TeamColor team, Observation& observation) const {
+  observation.own_color = team;
+  const bool blue_positive = referee_.message().blue_team_on_positive_half();
+  observation.own_goal_on_positive_x = team == TeamColor::kBlue ? blue_positive : !blue_positive;
+}
+
+void Match::apply_commands(TeamColor team, const TeamCommand& command) {
+  for (const RobotCommand& robot_command : command.robots) {
+    if (auto error = simulator_.command(team, robot_command)) {
+      command_errors_.push_back(error->message);
+    }
+  }
+}
+
+bool Match::tick() {
+  if (finished()) return false;
+
+  tick_events_.clear();
+  for (int i = 0; i < config_.steps_per_tick; ++i) {
+    simulator_.step();
+    const auto events = simulator_.events();
+    tick_events_.insert(tick_events_.end(), events.begin(), events.end());
+    simulator_.clear_events();
+  }
+  const double t = simulator_.time();
+  const BallState ball = simulator_.ball();
+  const auto robots = simulator_.robots();
+
+  referee_.update(t, ball, robots, tick_events_);
+  while (auto teleport = referee_.take_teleport_request()) {
+    if (auto error = simulator_.teleport_ball(*teleport)) command_errors_.push_back(error->message);
+  }
+
+  vision_.capture(t, simulator_.ball(), simulator_.robots());
+  delivered_.clear();
+  vision_.deliver(t, delivered_);
+
+  // One observation for both teams: only the colour and side differ.
+  observation_.time = t;
+  observation_.geometry_is_new = false;
+  std::size_t frames = 0;
+  for (const SSL_WrapperPacket& packet : delivered_) {
+    if (packet.has_detection()) ++frames;
+  }
+  if (observation_.detections.size() < frames) observation_.detections.resize(frames);
+  observation_.detections.resize(frames);
+  std::size_t next = 0;
+  for (const SSL_WrapperPacket& packet : delivered_) {
+    if (packet.has_detection()) observation_.detections[next++].CopyFrom(packet.detection());
+    if (packet.has_geometry()) {
+      if (!observation_.geometry) observation_.geometry.emplace();
+      observation_.geometry->CopyFrom(packet.geometry());
+      observation_.geometry_is_new = true;
+    }
+  }
+  if (!observation_.referee) observation_.referee.emplace();
+  observation_.referee->CopyFrom(referee_.message());
+
+  blue_command_.clear();
+  yellow_command_.clear();
+  command_errors_.clear();
+  build_observation(TeamColor::kBlue, observation_);
+  blue_.tick(observation_, blue_command_);
+  build_observation(TeamColor::kYellow, observation_);
+  yellow_.tick(observation_, yellow_command_);
+  apply_commands(TeamColor::kBlue, blue_command_);
+  apply_commands(TeamColor::kYellow, yellow_command_);
+
+  update_summary();
+  const MatchTick tick{t,
+                       simulator_,
+                       tick_events_,
+                       referee_.message(),
+                       referee_.new_game_events(),
+                       delivered_,
+                       blue_command_,
+                       yellow_command_,
+                       command_errors_};
+  for (MatchObserver* observer : observers_) observer->on_tick(tick);
+
+  if (finished() && !ended_) {
+    ended_ = true;
+    for (MatchObserver* observer : observers_) observer->on_end();
+  }
+  return !ended_;
+}
+
+void Match::update_summary() {
+  const Referee& message = referee_.message();
+  summary_.blue_score = message.blue().score();
+  summary_.yellow_score = message.yellow().score();
+  summary_.final_stage = Referee_Stage_Name(message.stage());
+  summary_.sim_seconds = simulator_.time();
+  ++summary_.ticks;
+  for (const GameEvent& event : referee_.new_game_events()) {
+    ++summary_.events[GameEvent_Type_Name(event.type())];
+  }
+  for (const SimEvent& event : tick_events_) {
+    summary_.kicks += event.type == SimEventType::kKick;
+    summary_.touches += event.type == SimEventType::kTouch;
+  }
+  summary_.command_errors += static_cast<int>(command_errors_.size());
+  fold_hash(summary_.trace_hash, simulator_.state_hash());
+}
+
+MatchSummary Match::run() {
+  while (tick()) {
+  }
+  return summary_;
+}
+
+}  // namespace susano::sim
