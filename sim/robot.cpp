@@ -14,9 +14,10 @@ namespace {
 constexpr double kDegreesToRadians = std::numbers::pi / 180.0;
 }  // namespace
 
-Robot::Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body)
+Robot::Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body,
+             std::uint32_t index)
     : id_(id), specs_(specs), drive_(drive), wheels_(specs.wheel_angles, drive.wheel_distance),
-      body_(body) {}
+      body_(body), hull_index_(index) {}
 
 void Robot::set_present(bool present) {
   present_ = present;
@@ -27,6 +28,15 @@ void Robot::set_present(bool present) {
     dribbler_speed_ = 0.0;
     body_->SetLinearVelocity(b2Vec2_zero);
     body_->SetAngularVelocity(0.0f);
+  }
+}
+
+void Robot::update_ball_hull(double ball_distance, double attach_distance,
+                             double detach_distance) {
+  if (!has_ball_hull() && present_ && ball_distance < attach_distance) {
+    hull_ = add_ball_hull(body_, specs_, hull_index_);
+  } else if (has_ball_hull() && (!present_ || ball_distance > detach_distance)) {
+    remove_ball_hull(body_, hull_);
   }
 }
 

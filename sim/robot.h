@@ -11,6 +11,7 @@
 #include "common/ids.h"
 #include "common/robot_command.h"
 #include "common/robot_specs.h"
+#include "sim/robot_body.h"
 #include "sim/sim_config.h"
 #include "sim/wheel_kinematics.h"
 
@@ -27,7 +28,9 @@ struct BallRelation {
 
 class Robot {
  public:
-  Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body);
+  /// `index` is the robot's place in the simulator's table, stored in its fixtures' tags.
+  Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body,
+        std::uint32_t index);
 
   RobotId id() const { return id_; }
   const RobotSpecs& specs() const { return specs_; }
@@ -53,6 +56,12 @@ class Robot {
 
   bool dribbler_on() const { return dribbler_speed_ > 0.0; }
 
+  /// Gives the robot its ball-facing hull while the ball is near and takes it away when the ball
+  /// is far: the hull's four fixtures would otherwise cost every robot a broad-phase update per
+  /// step, which is most of the step's time. `ball_distance` is centre to centre [m].
+  void update_ball_hull(double ball_distance, double attach_distance, double detach_distance);
+  bool has_ball_hull() const { return hull_[0] != nullptr; }
+
   BallRelation& ball_relation() { return ball_relation_; }
   const BallRelation& ball_relation() const { return ball_relation_; }
 
@@ -68,6 +77,8 @@ class Robot {
   DriveParams drive_;
   WheelKinematics wheels_;
   b2Body* body_;
+  std::uint32_t hull_index_;
+  BallHull hull_{};
   bool present_ = true;
 
   MoveCommand move_ = NoMove{};

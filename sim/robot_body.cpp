@@ -19,11 +19,11 @@ namespace {
 
 // The rounded hull is split into this many fan polygons around the centre, each with at most
 // b2_maxPolygonVertices - 1 points on the arc.
-constexpr int kHullPieces = 3;
+constexpr int kHullPieces = kBallHullFixtures - 1;
 constexpr int kArcPointsPerPiece = b2_maxPolygonVertices - 1;
 
-void add_polygon(b2Body* body, const b2Vec2* points, int count, FixtureKind kind,
-                 std::uint32_t robot_index) {
+b2Fixture* add_polygon(b2Body* body, const b2Vec2* points, int count, FixtureKind kind,
+                       std::uint32_t robot_index) {
   b2PolygonShape shape;
   shape.Set(points, count);
   b2FixtureDef def;
@@ -34,7 +34,7 @@ void add_polygon(b2Body* body, const b2Vec2* points, int count, FixtureKind kind
   def.filter.categoryBits = category::kRobotBallShape;
   def.filter.maskBits = category::kBall;
   def.userData.pointer = FixtureTag{kind, robot_index}.encode();
-  body->CreateFixture(&def);
+  return body->CreateFixture(&def);
 }
 
 }  // namespace
@@ -63,7 +63,11 @@ b2Body* create_robot_body(b2World& world, const RobotSpecs& specs, std::uint32_t
   circle_def.filter.maskBits = category::kRobotBody | category::kStatic;
   circle_def.userData.pointer = FixtureTag{FixtureKind::kRobotBody, robot_index}.encode();
   body->CreateFixture(&circle_def);
+  return body;
+}
 
+BallHull add_ball_hull(b2Body* body, const RobotSpecs& specs, std::uint32_t robot_index) {
+  BallHull hull{};
   // Polygons carry a skin of b2_polygonRadius; pull the vertices in so that the surface the
   // ball meets lies at the specified radius and front distance. The inscribed arc is at most
   // r (1 - cos(step / 2)) inside the circle, so put the vertices half a skin in.
@@ -77,7 +81,7 @@ b2Body* create_robot_body(b2World& world, const RobotSpecs& specs, std::uint32_t
   // Flat front: a triangle from the centre to the front edge.
   const b2Vec2 front_triangle[3] = {b2Vec2(0.0f, 0.0f), b2Vec2(front, -half_width),
                                     b2Vec2(front, half_width)};
-  add_polygon(body, front_triangle, 3, FixtureKind::kRobotFront, robot_index);
+  hull[0] = add_polygon(body, front_triangle, 3, FixtureKind::kRobotFront, robot_index);
 
   // Rounded hull: fans from the front's left corner around the back to its right corner.
   const double arc_start = half_front_angle;
@@ -95,9 +99,17 @@ b2Body* create_robot_body(b2World& world, const RobotSpecs& specs, std::uint32_t
     // The first and last arc points meet the flat front exactly.
     if (piece == 0) points[1] = b2Vec2(front, half_width);
     if (piece == kHullPieces - 1) points[kArcPointsPerPiece] = b2Vec2(front, -half_width);
-    add_polygon(body, points, kArcPointsPerPiece + 1, FixtureKind::kRobotHull, robot_index);
+    hull[piece + 1] =
+        add_polygon(body, points, kArcPointsPerPiece + 1, FixtureKind::kRobotHull, robot_index);
   }
-  return body;
+  return hull;
+}
+
+void remove_ball_hull(b2Body* body, BallHull& hull) {
+  for (b2Fixture*& fixture : hull) {
+    if (fixture != nullptr) body->DestroyFixture(fixture);
+    fixture = nullptr;
+  }
 }
 
 }  // namespace susano::sim

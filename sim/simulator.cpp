@@ -31,6 +31,13 @@ constexpr double kMaxKickAngle = 89.0;
 constexpr double kSafeTeleportGap = 0.01;
 // Where absent robots wait: far outside any field, disabled [m].
 constexpr double kParkingDistance = 100.0;
+// A robot carries its ball-facing hull while the ball's centre is closer than this [m], and
+// drops it beyond the second distance. Ball and robot close in at most about 10 m/s, 5 cm per
+// step: the hull is there many steps before they can touch.
+constexpr double kHullAttachDistance = 0.6;
+constexpr double kHullDetachDistance = 0.8;
+// Distance standing for "no ball anywhere near" [m].
+constexpr double kNoBall = 1e9;
 
 std::string team_robot(RobotId id) {
   return std::string(to_string(id.team)) + " " + std::to_string(id.id);
@@ -78,7 +85,7 @@ Simulator::Simulator(const SimConfig& config) : config_(config) {
       const RobotId robot_id{team, id};
       const b2Vec2 parking(to_b2(kParkingDistance + slot(robot_id)), to_b2(kParkingDistance));
       b2Body* body = create_robot_body(*world_, config_.specs(team), slot(robot_id), parking, 0.0f);
-      robots_.emplace_back(robot_id, config_.specs(team), config_.drive, body);
+      robots_.emplace_back(robot_id, config_.specs(team), config_.drive, body, slot(robot_id));
       robots_.back().set_present(false);
     }
   }
@@ -121,6 +128,7 @@ void Simulator::update_ball_relations() {
     BallRelation& rel = robot.ball_relation();
     if (!robot.present()) {
       rel = BallRelation{};
+      robot.update_ball_hull(kNoBall, kHullAttachDistance, kHullDetachDistance);
       continue;
     }
     const RobotSpecs& specs = robot.specs();
@@ -128,6 +136,7 @@ void Simulator::update_ball_relations() {
     const double c = std::cos(theta), s = std::sin(theta);
     const Eigen::Vector2d d = ball - robot.position();
     rel.local = {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+    robot.update_ball_hull(rel.local.norm(), kHullAttachDistance, kHullDetachDistance);
     const double front = specs.center_to_dribbler;
     const double half_width = specs.dribbler_width() / 2.0;
     const double abs_y = std::abs(rel.local.y());
