@@ -1,13 +1,19 @@
 # susano_sim: the simulated world on Box2D (physics), and later vision, referee and the match loop.
 add_library(susano_sim
   ball.cpp
+  camera.cpp
   contact_router.cpp
   field_bodies.cpp
   motion_control.cpp
+  packet_delay_queue.cpp
+  random.cpp
   robot.cpp
   robot_body.cpp
   sim_config.cpp
   simulator.cpp
+  vision.cpp
+  vision_geometry.cpp
+  vision_realism.cpp
   wheel_kinematics.cpp
 )
 target_link_libraries(susano_sim
