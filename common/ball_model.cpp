@@ -161,8 +161,10 @@ std::optional<std::string> ball_model_params_problem(const BallModelParams& p) {
   if (!finite_positive(p.straight.acc_roll)) {
     return bad("straight.acc_roll", "a positive deceleration [m/s^2]", p.straight.acc_roll);
   }
-  if (!unit_factor(p.straight.k_switch)) {
-    return bad("straight.k_switch", "a factor in [0, 1]", p.straight.k_switch);
+  // k = 0 would mean no rolling phase at all; no measured ball does that, and a rolling-only
+  // phase is often set up as speed / k.
+  if (!(p.straight.k_switch > 0.0 && p.straight.k_switch <= 1.0)) {
+    return bad("straight.k_switch", "a factor in (0, 1]", p.straight.k_switch);
   }
   if (!unit_factor(p.chip.damping_xy_first_hop)) {
     return bad("chip.damping_xy_first_hop", "a factor in [0, 1]", p.chip.damping_xy_first_hop);

@@ -53,7 +53,7 @@ BallModelParams tigers();
 }  // namespace ball_presets
 
 /// Nothing when `params` are usable, else what is wrong, naming the field: decelerations and
-/// gravity must be positive and finite, k_switch and the damping factors within [0, 1],
+/// gravity must be positive and finite, k_switch within (0, 1], the damping factors within [0, 1],
 /// stop_speed and min_hop_height non-negative and finite.
 std::optional<std::string> ball_model_params_problem(const BallModelParams& params);
 

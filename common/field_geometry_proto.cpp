@@ -90,11 +90,14 @@ double deceleration_from(bool present, double value, const std::string& path) {
   return magnitude;
 }
 
-/// A factor in [0, 1], or an error naming the field.
-double factor_from(bool present, double value, const std::string& path) {
+/// A factor in [0, 1] (or (0, 1]), or an error naming the field.
+double factor_from(bool present, double value, const std::string& path, bool zero_allowed = true) {
   if (!present) throw GeometryDataError(path, "missing (required)");
-  if (!(value >= 0.0 && value <= 1.0)) {
-    throw GeometryDataError(path, "expected a factor in [0, 1], got " + number_text(value));
+  const bool above = zero_allowed ? value >= 0.0 : value > 0.0;  // NaN fails
+  if (!(above && value <= 1.0)) {
+    throw GeometryDataError(path, std::string("expected a factor in ") +
+                                      (zero_allowed ? "[" : "(") + "0, 1], got " +
+                                      number_text(value));
   }
   return value;
 }
@@ -215,7 +218,8 @@ ReceivedGeometry from_geometry_data(const SSL_GeometryData& data, const BallMode
     ball.straight.acc_slide =
         deceleration_from(s.has_acc_slide(), s.acc_slide(), path + "acc_slide");
     ball.straight.acc_roll = deceleration_from(s.has_acc_roll(), s.acc_roll(), path + "acc_roll");
-    ball.straight.k_switch = factor_from(s.has_k_switch(), s.k_switch(), path + "k_switch");
+    ball.straight.k_switch =
+        factor_from(s.has_k_switch(), s.k_switch(), path + "k_switch", /*zero_allowed=*/false);
   }
   if (models.has_chip_fixed_loss()) {
     const SSL_BallModelChipFixedLoss& c = models.chip_fixed_loss();

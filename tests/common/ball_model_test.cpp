@@ -93,6 +93,11 @@ TEST(BallParams, ProblemsNameTheField) {
   ASSERT_TRUE(problem);
   EXPECT_NE(problem->find("k_switch"), std::string::npos);
 
+  p.straight.k_switch = 0.0;  // no rolling phase: rejected
+  EXPECT_TRUE(ball_model_params_problem(p));
+  p.straight.k_switch = 1.0;  // rolling from the start: fine
+  EXPECT_FALSE(ball_model_params_problem(p));
+
   p = BallModelParams{};
   p.chip.damping_z = -0.1;
   problem = ball_model_params_problem(p);

@@ -304,11 +304,15 @@ TEST(GeometryDataIn, BadBallModelValues) {
   expect_error(division_a_with([](SSL_GeometryData& d) {
                  d.mutable_models()->mutable_straight_two_phase()->set_k_switch(1.5);
                }),
-               straight + "k_switch", "[0, 1]");
+               straight + "k_switch", "(0, 1]");
+  expect_error(division_a_with([](SSL_GeometryData& d) {
+                 d.mutable_models()->mutable_straight_two_phase()->set_k_switch(0.0);
+               }),
+               straight + "k_switch", "(0, 1]");
   expect_error(division_a_with([](SSL_GeometryData& d) {
                  d.mutable_models()->mutable_chip_fixed_loss()->set_damping_xy_first_hop(-0.1);
                }),
-               chip + "damping_xy_first_hop");
+               chip + "damping_xy_first_hop", "[0, 1]");
 }
 
 TEST(GeometryDataIn, BadDefaultsAreTheCallersError) {
