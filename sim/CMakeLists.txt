@@ -1,9 +1,13 @@
-# susano_sim: the simulated world on Box2D (physics), and later vision, referee and the match loop.
+# susano_sim: the simulated world on Box2D (physics), the referee (game controller and automatic
+# referee), and later vision and the match loop.
 add_library(susano_sim
   ball.cpp
   contact_router.cpp
   field_bodies.cpp
+  game_events.cpp
+  game_state.cpp
   motion_control.cpp
+  referee_config.cpp
   robot.cpp
   robot_body.cpp
   sim_config.cpp
