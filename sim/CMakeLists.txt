@@ -2,6 +2,7 @@
 # referee), and later vision and the match loop.
 add_library(susano_sim
   ball.cpp
+  ball_placement.cpp
   contact_router.cpp
   field_bodies.cpp
   game_events.cpp

@@ -8,3 +8,9 @@ susano_add_test(NAME sim_physics_tests
     kicker_dribbler_test.cpp
     robot_physics_test.cpp
   LIBS susano_sim)
+
+# Tests of the referee: placement positions.
+susano_add_test(NAME sim_referee_tests
+  SOURCES
+    ball_placement_test.cpp
+  LIBS susano_sim)
