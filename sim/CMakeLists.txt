@@ -1,6 +1,7 @@
 # susano_sim: the simulated world on Box2D (physics), the referee (game controller and automatic
 # referee), and later vision and the match loop.
 add_library(susano_sim
+  autoref.cpp
   ball.cpp
   ball_placement.cpp
   contact_router.cpp
