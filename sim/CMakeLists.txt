@@ -6,6 +6,7 @@ add_library(susano_sim
   ball_placement.cpp
   contact_router.cpp
   field_bodies.cpp
+  game_controller.cpp
   game_events.cpp
   game_state.cpp
   motion_control.cpp

@@ -9,8 +9,10 @@ susano_add_test(NAME sim_physics_tests
     robot_physics_test.cpp
   LIBS susano_sim)
 
-# Tests of the referee: placement positions.
+# Tests of the referee: game controller flow, automatic referee fouls, placement positions.
 susano_add_test(NAME sim_referee_tests
   SOURCES
     ball_placement_test.cpp
+    referee_flow_test.cpp
+    referee_fouls_test.cpp
   LIBS susano_sim)
