@@ -482,6 +482,40 @@ TEST(RefereeMessage, AlwaysCompleteAndSerializable) {
   EXPECT_EQ(m.blue().score(), 1u);
 }
 
+TEST(RefereeMatch, IdleRobotsPlayAShortMatchToTheEnd) {
+  RefereeConfig rc = division_b_referee();
+  rc.half_duration = 30.0;
+  rc.half_time_duration = 5.0;
+  SimHarness h(division_b_config(), rc);
+  h.place_robot(kBlue0, -4.3, 0.0, 0.0);
+  h.place_robot(kBlue1, -1.0, 1.0, 0.0);
+  h.place_robot(kYellow0, 4.3, 0.0, kPi);
+  h.place_robot(kYellow1, 1.0, -1.0, kPi);
+  std::vector<Referee_Stage> stages{h.gc.stage()};
+  for (int i = 0; i < 10000 && h.gc.stage() != Referee_Stage_POST_GAME; ++i) {
+    h.tick();
+    if (h.gc.stage() != stages.back()) {
+      stages.push_back(h.gc.stage());
+      if (h.gc.stage() == Referee_Stage_NORMAL_HALF_TIME) {
+        // The robot handlers carry the robots to their new half during the break.
+        for (const RobotState& r :
+             std::vector<RobotState>(h.sim.robots().begin(), h.sim.robots().end())) {
+          h.place_robot(r.id, -r.position.x(), -r.position.y(), r.orientation + kPi);
+        }
+      }
+    }
+    ASSERT_TRUE(h.gc.message().IsInitialized());
+  }
+  EXPECT_EQ(stages, (std::vector<Referee_Stage>{
+                        Referee_Stage_NORMAL_FIRST_HALF_PRE, Referee_Stage_NORMAL_FIRST_HALF,
+                        Referee_Stage_NORMAL_HALF_TIME, Referee_Stage_NORMAL_SECOND_HALF_PRE,
+                        Referee_Stage_NORMAL_SECOND_HALF, Referee_Stage_POST_GAME}));
+  // Nobody plays the ball: kickoffs time out (rules 5.4), then no progress (rules 8.1).
+  EXPECT_GE(h.recorder.count(GameEvent::NO_PROGRESS_IN_GAME), 2);
+  EXPECT_EQ(h.recorder.count(GameEvent::GOAL), 0);
+  EXPECT_EQ(h.gc.foul_count(TeamColor::kBlue) + h.gc.foul_count(TeamColor::kYellow), 0u);
+}
+
 TEST(RefereeMessage, Deterministic) {
   const auto run = [] {
     SimHarness h(division_b_config(), division_b_referee());
