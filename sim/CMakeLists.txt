@@ -1,12 +1,19 @@
-# susano_sim: the simulated world on Box2D (physics), and later vision, referee and the match loop.
+# susano_sim: the simulated world on Box2D (physics), the referee (game controller and automatic
+# referee), the simulated vision and the match loop.
 add_library(susano_sim
+  autoref.cpp
   ball.cpp
+  ball_placement.cpp
   camera.cpp
   contact_router.cpp
   field_bodies.cpp
+  game_controller.cpp
+  game_events.cpp
+  game_state.cpp
   motion_control.cpp
   packet_delay_queue.cpp
   random.cpp
+  referee_config.cpp
   robot.cpp
   robot_body.cpp
   sim_config.cpp
