@@ -1,1 +1,17 @@
-# susano_renderings: off-screen OSMesa renderer (filled by issue 5).
+# susano_renderings: off-screen OSMesa renderer, PNG frames, contact sheets and videos.
+# Depends on susano_common, OSMesa (llvmpipe), libpng and FreeType only.
+add_library(susano_renderings
+  ball_trail.cpp
+  draw_list.cpp
+  image.cpp
+  layout.cpp
+  osmesa_context.cpp
+  png_io.cpp
+  renderer.cpp
+  sample_scene.cpp
+  text.cpp
+)
+target_include_directories(susano_renderings PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(susano_renderings
+  PUBLIC susano_common
+  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype susano_warnings)

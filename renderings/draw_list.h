@@ -1,0 +1,111 @@
+// A batch of coloured (optionally textured) triangles in output pixels, built on the CPU and
+// drawn with one glDrawArrays call: the shapes the renderer is made of.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "renderings/image.h"
+
+namespace susano::render {
+
+/// A point in output pixels (x right, y down).
+struct Vec2 {
+  float x = 0.0f;
+  float y = 0.0f;
+};
+inline Vec2 operator+(Vec2 a, Vec2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline Vec2 operator-(Vec2 a, Vec2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline Vec2 operator*(Vec2 a, float s) {
+  return {a.x * s, a.y * s};
+}
+float length(Vec2 v);
+/// `v` scaled to length 1 (or zero when `v` is zero).
+Vec2 normalized(Vec2 v);
+/// `v` turned by +90 degrees on screen.
+inline Vec2 perpendicular(Vec2 v) {
+  return {-v.y, v.x};
+}
+
+/// One vertex: position [output px], texture coordinate [0..1] in the glyph atlas, colour.
+struct Vertex {
+  float x, y;
+  float u, v;
+  std::uint8_t r, g, b, a;
+};
+
+/// How a batch of triangles is drawn. Software rasterisation pays per fragment for blending
+/// and texturing, so opaque shapes (most of the area) are drawn without either.
+enum class BatchMode : std::uint8_t {
+  kOpaque,       // flat colour, no blending
+  kTranslucent,  // flat colour, alpha blending
+  kText,         // alpha from the glyph atlas, blending
+};
+
+/// A run of consecutive vertices drawn with one mode.
+struct Batch {
+  BatchMode mode = BatchMode::kOpaque;
+  std::size_t first = 0;  // index of the first vertex
+  std::size_t count = 0;
+};
+
+/// Triangles in drawing order (later ones paint over earlier ones), split into batches whose
+/// mode follows from the colours: opaque colours need no blending.
+class DrawList {
+ public:
+  /// `pixels_per_unit` is the number of framebuffer pixels per output pixel (the supersampling
+  /// factor), used to pick how many segments a circle needs.
+  explicit DrawList(float pixels_per_unit);
+
+  void clear() {
+    vertices_.clear();
+    batches_.clear();
+  }
+  std::span<const Vertex> vertices() const { return vertices_; }
+  std::span<const Batch> batches() const { return batches_; }
+
+  void triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
+  /// A quadrilateral a-b-c-d (in order around it).
+  void quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Color color);
+  /// An axis-aligned rectangle between two corners.
+  void rect(Vec2 min, Vec2 max, Color color);
+  /// A convex polygon (points in order around it).
+  void convex_polygon(std::span<const Vec2> points, Color color);
+  void disc(Vec2 center, float radius, Color color);
+  /// A ring between radius - width/2 and radius + width/2.
+  void ring(Vec2 center, float radius, float width, Color color);
+  /// A straight stroke of `width`, ending flat at a and b (no caps).
+  void line(Vec2 a, Vec2 b, float width, Color color);
+  /// A line with its ends extended by half its width (square caps), so that lines meeting at a
+  /// corner close it.
+  void line_square_caps(Vec2 a, Vec2 b, float width, Color color);
+  /// A stroke through `points` with mitred joins; each point has its own colour (fades).
+  void polyline(std::span<const Vec2> points, std::span<const Color> colors, float width);
+  /// A dashed line: `dash` drawn, `gap` left out, starting at a.
+  void dashed_line(Vec2 a, Vec2 b, float width, float dash, float gap, Color color);
+  /// A filled triangular arrow head with its tip at `tip`, pointing along `direction`.
+  void arrow_head(Vec2 tip, Vec2 direction, float length, float width, Color color);
+  /// A textured rectangle (a glyph): corners in output pixels and atlas coordinates.
+  void textured_rect(Vec2 min, Vec2 max, Vec2 uv_min, Vec2 uv_max, Color color);
+
+  /// Segments for a circle of `radius` [output px] so that no chord is further than a quarter of
+  /// a framebuffer pixel from the true circle.
+  int circle_segments(float radius) const;
+
+ private:
+  /// Starts (or continues) a batch of `mode` for the next primitive.
+  void begin(BatchMode mode);
+  void begin(Color c) { begin(c.a == 255 ? BatchMode::kOpaque : BatchMode::kTranslucent); }
+  void vertex(Vec2 p, Color c) { vertices_.push_back({p.x, p.y, 0.0f, 0.0f, c.r, c.g, c.b, c.a}); }
+
+  std::vector<Vertex> vertices_;
+  std::vector<Batch> batches_;
+  float pixels_per_unit_;
+};
+
+}  // namespace susano::render

@@ -1,0 +1,17 @@
+// PNG files through libpng: the renderer's frames out, golden images and thumbnails in.
+#pragma once
+
+#include <string>
+
+#include "renderings/image.h"
+
+namespace susano::render {
+
+/// Writes `image` as an 8-bit RGBA PNG. Throws RenderError naming the file on failure.
+void write_png(const std::string& path, const Image& image);
+
+/// Reads any PNG (palette, grey, 16-bit and interlaced are converted) as 8-bit RGBA.
+/// Throws RenderError naming the file when it cannot be read or is not a valid PNG.
+Image read_png(const std::string& path);
+
+}  // namespace susano::render
