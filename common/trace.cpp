@@ -223,8 +223,9 @@ TraceRobot read_robot(const Json& v, const std::string& path) {
 TraceReferee read_referee(const Json& v, const std::string& path) {
   expect_object(v, path);
   TraceReferee r;
-  r.stage = read_string(require(v, "stage", path), join(path, "stage"), false);
-  r.command = read_string(require(v, "command", path), join(path, "command"), false);
+  // Empty names mean "not known" (an SSL log without referee messages).
+  r.stage = read_string(require(v, "stage", path), join(path, "stage"));
+  r.command = read_string(require(v, "command", path), join(path, "command"));
   constexpr std::uint64_t kMaxScore = std::numeric_limits<std::uint32_t>::max();
   r.blue_score = static_cast<std::uint32_t>(
       read_unsigned(require(v, "blue_score", path), join(path, "blue_score"), kMaxScore));

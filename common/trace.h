@@ -45,7 +45,7 @@ struct TraceRobot {
 };
 
 /// The referee state of this tick. Stage and command are the protobuf enum names of
-/// Referee.Stage and Referee.Command ("NORMAL_FIRST_HALF", "STOP").
+/// Referee.Stage and Referee.Command ("NORMAL_FIRST_HALF", "STOP"); empty when not known.
 struct TraceReferee {
   std::string stage = "NORMAL_FIRST_HALF_PRE";
   std::string command = "HALT";
