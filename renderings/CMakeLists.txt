@@ -2,7 +2,9 @@
 # Depends on susano_common, OSMesa (llvmpipe), libpng and FreeType only.
 add_library(susano_renderings
   ball_trail.cpp
+  contact_sheet.cpp
   draw_list.cpp
+  frame_sequence.cpp
   image.cpp
   layout.cpp
   osmesa_context.cpp
@@ -10,6 +12,7 @@ add_library(susano_renderings
   renderer.cpp
   sample_scene.cpp
   text.cpp
+  video.cpp
 )
 target_include_directories(susano_renderings PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(susano_renderings

@@ -1,1 +1,7 @@
-# Tests of renderings/.
+# Tests of renderings/: pixels of known states, a golden image, determinism, PNG, sheets, videos.
+susano_add_test(NAME renderings_tests
+  SOURCES
+    image_test.cpp
+    renderer_test.cpp
+    sequence_test.cpp
+  LIBS susano_renderings)
