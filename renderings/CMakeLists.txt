@@ -11,6 +11,7 @@ add_library(susano_renderings
   png_io.cpp
   renderer.cpp
   sample_scene.cpp
+  ssl_log_frames.cpp
   text.cpp
   video.cpp
 )

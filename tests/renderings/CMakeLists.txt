@@ -4,4 +4,5 @@ susano_add_test(NAME renderings_tests
     image_test.cpp
     renderer_test.cpp
     sequence_test.cpp
+    ssl_log_frames_test.cpp
   LIBS susano_renderings)
