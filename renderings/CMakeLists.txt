@@ -19,3 +19,9 @@ target_include_directories(susano_renderings PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(susano_renderings
   PUBLIC susano_common
   PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype susano_warnings)
+
+if(SUSANO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(render_benchmark bench/render_benchmark.cpp)
+  target_link_libraries(render_benchmark PRIVATE susano_renderings benchmark::benchmark susano_warnings)
+endif()

@@ -57,7 +57,7 @@ Image make_contact_sheet(std::span<const std::string> frame_paths,
 
 void write_contact_sheet(std::span<const std::string> frame_paths, const std::string& out_path,
                          const ContactSheetOptions& options) {
-  write_png(out_path, make_contact_sheet(frame_paths, options));
+  write_png(out_path, make_contact_sheet(frame_paths, options), PngCompression::kSmall);
 }
 
 }  // namespace susano::render

@@ -97,6 +97,34 @@ void DrawList::line_square_caps(Vec2 a, Vec2 b, float width, Color color) {
   line(a - d, b + d, width, color);
 }
 
+void DrawList::pixel_rect(Vec2 a, Vec2 b, Color color) {
+  const Vec2 min{std::round(std::min(a.x, b.x)), std::round(std::min(a.y, b.y))};
+  const Vec2 max{std::round(std::max(a.x, b.x)), std::round(std::max(a.y, b.y))};
+  if (max.x > min.x && max.y > min.y) rect(min, max, color);
+}
+
+void DrawList::pixel_line(Vec2 a, Vec2 b, float width, Color color, bool caps) {
+  const bool vertical = a.x == b.x;
+  const bool horizontal = a.y == b.y;
+  if (!vertical && !horizontal) {
+    if (caps) {
+      line_square_caps(a, b, width, color);
+    } else {
+      line(a, b, width, color);
+    }
+    return;
+  }
+  const float w = std::max(1.0f, std::round(width));
+  const float cap = caps ? w / 2.0f : 0.0f;
+  if (vertical) {
+    const float x0 = std::round(a.x - w / 2.0f);
+    pixel_rect({x0, std::min(a.y, b.y) - cap}, {x0 + w, std::max(a.y, b.y) + cap}, color);
+  } else {
+    const float y0 = std::round(a.y - w / 2.0f);
+    pixel_rect({std::min(a.x, b.x) - cap, y0}, {std::max(a.x, b.x) + cap, y0 + w}, color);
+  }
+}
+
 void DrawList::polyline(std::span<const Vec2> points, std::span<const Color> colors, float width) {
   const std::size_t n = std::min(points.size(), colors.size());
   if (n < 2) return;

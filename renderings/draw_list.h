@@ -84,6 +84,13 @@ class DrawList {
   /// A line with its ends extended by half its width (square caps), so that lines meeting at a
   /// corner close it.
   void line_square_caps(Vec2 a, Vec2 b, float width, Color color);
+  /// An axis-aligned rectangle between any two corners, its edges rounded to whole output
+  /// pixels: crisp, whatever the supersampling (an ordered sample grid resolves axis-aligned
+  /// edges worst of all).
+  void pixel_rect(Vec2 a, Vec2 b, Color color);
+  /// A horizontal or vertical line snapped like pixel_rect (its width rounded to whole pixels,
+  /// at least one), with square caps when `caps`. Any other line is drawn as line() does.
+  void pixel_line(Vec2 a, Vec2 b, float width, Color color, bool caps);
   /// A stroke through `points` with mitred joins; each point has its own colour (fades).
   void polyline(std::span<const Vec2> points, std::span<const Color> colors, float width);
   /// A dashed line: `dash` drawn, `gap` left out, starting at a.

@@ -11,7 +11,7 @@ namespace {
 constexpr int kChannels = 4;
 }  // namespace
 
-void write_png(const std::string& path, const Image& image) {
+void write_png(const std::string& path, const Image& image, PngCompression compression) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * kChannels) {
     throw RenderError("cannot write PNG '" + path + "': the image is empty or malformed");
@@ -22,6 +22,7 @@ void write_png(const std::string& path, const Image& image) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
+  if (compression == PngCompression::kFast) png.flags |= PNG_IMAGE_FLAG_FAST;
   const int ok = png_image_write_to_file(&png, path.c_str(), /*convert_to_8bit=*/0,
                                          image.rgba.data(), /*row_stride=*/0, nullptr);
   if (ok == 0) {

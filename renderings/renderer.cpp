@@ -101,8 +101,9 @@ class Painter {
     text_.draw(list_, s, at, size, color, face, align, valign);
   }
 
-  // Everything outside the carpet: the wall band and the dark surround. The carpet itself is the
-  // clear colour (clearing is far cheaper than filling most of the image with a quad).
+  // Everything outside the carpet: the dark surround, then the wall band over its inner part
+  // (overlapping, not tiling, so that no carpet shows between them). The carpet itself is the
+  // clear colour: clearing is far cheaper than filling most of the image with a quad.
   void background() {
     const float w = static_cast<float>(l_.size.width);
     const float h = static_cast<float>(l_.size.height);
@@ -110,14 +111,14 @@ class Painter {
     const Vec2 outer_max = px(l_.view_half_length, -l_.view_half_width);
     const Vec2 carpet_min = px(-field_.carpet_half_length(), field_.carpet_half_width());
     const Vec2 carpet_max = px(field_.carpet_half_length(), -field_.carpet_half_width());
-    list_.rect({0, 0}, {w, outer_min.y}, style::kBackground);
-    list_.rect({0, outer_max.y}, {w, h}, style::kBackground);
-    list_.rect({0, outer_min.y}, {outer_min.x, outer_max.y}, style::kBackground);
-    list_.rect({outer_max.x, outer_min.y}, {w, outer_max.y}, style::kBackground);
-    list_.rect(outer_min, {outer_max.x, carpet_min.y}, style::kFieldWall);
-    list_.rect({outer_min.x, carpet_max.y}, outer_max, style::kFieldWall);
-    list_.rect({outer_min.x, carpet_min.y}, {carpet_min.x, carpet_max.y}, style::kFieldWall);
-    list_.rect({carpet_max.x, carpet_min.y}, {outer_max.x, carpet_max.y}, style::kFieldWall);
+    auto frame = [&](Vec2 inner_min, Vec2 inner_max, Vec2 outer_a, Vec2 outer_b, Color c) {
+      list_.pixel_rect(outer_a, {outer_b.x, inner_min.y}, c);
+      list_.pixel_rect({outer_a.x, inner_max.y}, outer_b, c);
+      list_.pixel_rect({outer_a.x, inner_min.y}, {inner_min.x, inner_max.y}, c);
+      list_.pixel_rect({inner_max.x, inner_min.y}, {outer_b.x, inner_max.y}, c);
+    };
+    frame(carpet_min, carpet_max, {0, 0}, {w, h}, style::kBackground);
+    frame(carpet_min, carpet_max, outer_min, outer_max, style::kFieldWall);
   }
 
   void field_markings() {
@@ -127,16 +128,16 @@ class Painter {
     // Inside of the goals, under the goal lines.
     for (int s : {-1, 1}) {
       const double gw = field_.goal_width / 2.0;
-      list_.rect(px(s > 0 ? hl : -hl - field_.goal_depth, gw),
-                 px(s > 0 ? hl + field_.goal_depth : -hl, -gw), style::kGoalInside);
+      list_.pixel_rect(px(s * hl, gw), px(s * (hl + field_.goal_depth), -gw), style::kGoalInside);
     }
     // Touch lines and goal lines.
-    list_.line_square_caps(px(-hl, hw), px(hl, hw), lw, style::kLine);
-    list_.line_square_caps(px(-hl, -hw), px(hl, -hw), lw, style::kLine);
-    list_.line_square_caps(px(-hl, hw), px(-hl, -hw), lw, style::kLine);
-    list_.line_square_caps(px(hl, hw), px(hl, -hw), lw, style::kLine);
+    // Straight lines are snapped to whole pixels: crisp, and every line equally wide.
+    list_.pixel_line(px(-hl, hw), px(hl, hw), lw, style::kLine, true);
+    list_.pixel_line(px(-hl, -hw), px(hl, -hw), lw, style::kLine, true);
+    list_.pixel_line(px(-hl, hw), px(-hl, -hw), lw, style::kLine, true);
+    list_.pixel_line(px(hl, hw), px(hl, -hw), lw, style::kLine, true);
     // Halfway line, centre circle and centre mark.
-    list_.line(px(0, hw), px(0, -hw), lw, style::kLine);
+    list_.pixel_line(px(0, hw), px(0, -hw), lw, style::kLine, false);
     list_.ring(px(0, 0), l_.pixels(field_.center_circle_radius), lw, style::kLine);
     const float mark = std::max(l_.pixels(style::kMarkRadius), lw);
     list_.disc(px(0, 0), mark, style::kLine);
@@ -145,9 +146,9 @@ class Painter {
       const double x0 = s * hl;
       const double x1 = s * (hl - field_.defense_area_depth);
       const double dw = field_.defense_area_width / 2.0;
-      list_.line_square_caps(px(x0, dw), px(x1, dw), lw, style::kLine);
-      list_.line_square_caps(px(x1, dw), px(x1, -dw), lw, style::kLine);
-      list_.line_square_caps(px(x1, -dw), px(x0, -dw), lw, style::kLine);
+      list_.pixel_line(px(x0, dw), px(x1, dw), lw, style::kLine, true);
+      list_.pixel_line(px(x1, dw), px(x1, -dw), lw, style::kLine, true);
+      list_.pixel_line(px(x1, -dw), px(x0, -dw), lw, style::kLine, true);
       list_.disc(px(field_.penalty_mark(s)), mark, style::kLine);
       goal(s);
     }
@@ -160,16 +161,14 @@ class Painter {
     const double min_t = l_.reference(style::kMinLineWidth, style::kMinFloor) / l_.scale;
     const double t = std::max(field_.goal_wall_thickness, min_t);
     const double back = hl + field_.goal_depth;
-    auto rect = [&](double xa, double ya, double xb, double yb) {
-      // Any two corners: normalise to top-left / bottom-right in pixels.
-      const Vec2 a = px(s * xa, ya);
-      const Vec2 b = px(s * xb, yb);
-      list_.rect({std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)},
-                 style::kGoalWall);
-    };
-    rect(hl, gw, back + t, gw + t);
-    rect(hl, -gw, back + t, -gw - t);
-    rect(back, gw + t, back + t, -gw - t);
+    // As lines snapped to whole pixels, so that every wall is equally thick.
+    const float thickness = l_.pixels(t);
+    list_.pixel_line(px(s * hl, gw + t / 2), px(s * (back + t), gw + t / 2), thickness,
+                     style::kGoalWall, false);
+    list_.pixel_line(px(s * hl, -gw - t / 2), px(s * (back + t), -gw - t / 2), thickness,
+                     style::kGoalWall, false);
+    list_.pixel_line(px(s * (back + t / 2), gw + t), px(s * (back + t / 2), -gw - t), thickness,
+                     style::kGoalWall, false);
   }
 
   void designated_position(const TraceReferee& referee) {
@@ -357,7 +356,7 @@ class Painter {
   void header(const TraceFrame& frame) {
     const float w = static_cast<float>(l_.size.width);
     const float h = l_.header_height;
-    list_.rect({0, 0}, {w, h}, style::kHeader);
+    list_.pixel_rect({0, 0}, {w, h}, style::kHeader);
     const float large = h * style::kHeaderLargeText;
     const float small = h * style::kHeaderSmallText;
     const float pad = std::round(w * style::kHeaderPadding);

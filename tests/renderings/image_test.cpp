@@ -34,6 +34,8 @@ TEST(Png, RoundTripIsExact) {
   image.set_pixel(3, 2, {255, 0, 128, 40});
   write_png(dir.file("a.png"), image);
   EXPECT_EQ(read_png(dir.file("a.png")), image);
+  write_png(dir.file("b.png"), image, PngCompression::kSmall);
+  EXPECT_EQ(read_png(dir.file("b.png")), image);
 }
 
 TEST(Png, ErrorsNameTheFile) {

@@ -199,7 +199,7 @@ TEST(Renderer, GoldenImage) {
   Renderer renderer(options);
   const Image& image = renderer.render(golden_frame(), FieldGeometry::division_b(), golden_trail());
   if (std::getenv("SUSANO_UPDATE_GOLDEN") != nullptr) {
-    write_png(golden_path(), image);
+    write_png(golden_path(), image, PngCompression::kSmall);
     GTEST_SKIP() << "wrote " << golden_path();
   }
   const Image golden = read_png(golden_path());
