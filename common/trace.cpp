@@ -6,6 +6,7 @@
 #include <istream>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -16,32 +17,32 @@ namespace {
 // ordered_json keeps the members in the order written (t first) and the notes in insertion order.
 using Json = nlohmann::ordered_json;
 
-// Bounds on what a reader accepts, so that a corrupt file cannot ask for absurd fields.
-constexpr double kMaxFieldDimension = 100.0;  // [m] any length in `field`
+// The largest count a reader accepts before field_geometry_problem judges it.
 constexpr int kMaxRobotsPerTeamLimit = static_cast<int>(kMaxRobotId) + 1;
 
 // The double members of FieldGeometry by their JSON names (all lengths in metres).
+// The double members of FieldGeometry by their JSON names (all lengths in metres). A member
+// added to FieldGeometry must be added here (trace_test's FieldOfEveryMemberRoundTrips checks).
 struct FieldMember {
   const char* name;
   double FieldGeometry::*member;
-  bool may_be_zero;  // boundaries may be zero; every other length must be positive
 };
 constexpr FieldMember kFieldMembers[] = {
-    {"field_length", &FieldGeometry::field_length, false},
-    {"field_width", &FieldGeometry::field_width, false},
-    {"boundary_width", &FieldGeometry::boundary_width, true},
-    {"boundary_width_goal_line", &FieldGeometry::boundary_width_goal_line, true},
-    {"goal_width", &FieldGeometry::goal_width, false},
-    {"goal_depth", &FieldGeometry::goal_depth, false},
-    {"goal_height", &FieldGeometry::goal_height, false},
-    {"goal_wall_thickness", &FieldGeometry::goal_wall_thickness, false},
-    {"defense_area_depth", &FieldGeometry::defense_area_depth, false},
-    {"defense_area_width", &FieldGeometry::defense_area_width, false},
-    {"goal_center_to_penalty_mark", &FieldGeometry::goal_center_to_penalty_mark, false},
-    {"center_circle_radius", &FieldGeometry::center_circle_radius, false},
-    {"line_thickness", &FieldGeometry::line_thickness, false},
-    {"ball_radius", &FieldGeometry::ball_radius, false},
-    {"max_robot_radius", &FieldGeometry::max_robot_radius, false},
+    {"field_length", &FieldGeometry::field_length},
+    {"field_width", &FieldGeometry::field_width},
+    {"boundary_width", &FieldGeometry::boundary_width},
+    {"boundary_width_goal_line", &FieldGeometry::boundary_width_goal_line},
+    {"goal_width", &FieldGeometry::goal_width},
+    {"goal_depth", &FieldGeometry::goal_depth},
+    {"goal_height", &FieldGeometry::goal_height},
+    {"goal_wall_thickness", &FieldGeometry::goal_wall_thickness},
+    {"defense_area_depth", &FieldGeometry::defense_area_depth},
+    {"defense_area_width", &FieldGeometry::defense_area_width},
+    {"goal_center_to_penalty_mark", &FieldGeometry::goal_center_to_penalty_mark},
+    {"center_circle_radius", &FieldGeometry::center_circle_radius},
+    {"line_thickness", &FieldGeometry::line_thickness},
+    {"ball_radius", &FieldGeometry::ball_radius},
+    {"max_robot_radius", &FieldGeometry::max_robot_radius},
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -313,20 +314,18 @@ FieldGeometry read_field(const Json& v, const std::string& path) {
   // {"division": "A"}.
   FieldGeometry field = FieldGeometry::for_division(division);
   for (const FieldMember& m : kFieldMembers) {
-    const Json* value = find(v, m.name);
-    if (value == nullptr) continue;
-    const std::string mpath = join(path, m.name);
-    const double x = read_number(*value, mpath);
-    if (x < 0.0 || (x == 0.0 && !m.may_be_zero) || x > kMaxFieldDimension) {
-      fail(mpath, std::string(m.may_be_zero ? "expected 0 to " : "expected more than 0 up to ") +
-                      std::to_string(static_cast<int>(kMaxFieldDimension)) + " m, got " +
-                      value->dump());
-    }
-    field.*m.member = x;
+    if (const Json* value = find(v, m.name))
+      field.*m.member = read_number(*value, join(path, m.name));
   }
   if (const Json* n = find(v, "max_robots_per_team")) {
     field.max_robots_per_team = static_cast<int>(
         read_unsigned(*n, join(path, "max_robots_per_team"), kMaxRobotsPerTeamLimit));
+  }
+  // Sizes must be plausible and consistent (the same check as for geometry packets).
+  if (const auto problem = field_geometry_problem(field)) {
+    std::ostringstream value;
+    value << problem->value;
+    fail(join(path, problem->field), "expected " + problem->expected + ", got " + value.str());
   }
   return field;
 }

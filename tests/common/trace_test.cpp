@@ -228,6 +228,32 @@ TEST(Trace, FileRoundTripKeepsTheField) {
   expect_same(expected, trace.frames[1]);
 }
 
+TEST(Trace, FieldOfEveryMemberRoundTrips) {
+  // Every member differs from both presets, so a member missing from the writer or the reader
+  // (the preset would fill it in) fails the equality.
+  FieldGeometry field = FieldGeometry::division_a();
+  field.field_length = 11.9;
+  field.field_width = 8.9;
+  field.boundary_width = 0.31;
+  field.boundary_width_goal_line = 0.59;
+  field.goal_width = 1.79;
+  field.goal_depth = 0.179;
+  field.goal_height = 0.159;
+  field.goal_wall_thickness = 0.021;
+  field.defense_area_depth = 1.79;
+  field.defense_area_width = 3.59;
+  field.goal_center_to_penalty_mark = 7.9;
+  field.center_circle_radius = 0.49;
+  field.line_thickness = 0.011;
+  field.ball_radius = 0.0214;
+  field.max_robot_radius = 0.089;
+  field.max_robots_per_team = 10;
+  std::optional<FieldGeometry> read;
+  parse_json_line(to_json_line(TraceFrame{}, &field), &read);
+  ASSERT_TRUE(read);
+  EXPECT_TRUE(*read == field);
+}
+
 TEST(Trace, PartialFieldTakesTheDivisionPreset) {
   std::optional<FieldGeometry> field;
   parse_json_line(R"({"t":0,"field":{"division":"A","goal_width":2.0},"robots":[],)"
