@@ -322,7 +322,9 @@ class Painter {
     const Vec2 mid = c + heading * (front - bar / 2.0f);
     const Vec2 side = perpendicular(heading) * half_span;
     list_.line(mid - side, mid + side, bar,
-               r.ball_contact ? style::kDribblerContact : style::kDribbler);
+               r.ball_contact
+                   ? style::kDribblerContact
+                   : (r.team == TeamColor::kBlue ? style::kBlueDribbler : style::kYellowDribbler));
     // Two-digit ids shrink to stay inside the hull.
     const std::string id = std::to_string(r.id);
     float id_size = radius * style::kRobotIdText;

@@ -22,7 +22,10 @@ inline constexpr Color kYellowLight{255, 226, 96};  // yellow text and annotatio
 inline constexpr Color kBlueId{255, 255, 255};      // id number on a blue robot
 inline constexpr Color kYellowId{0, 0, 0};          // id number on a yellow robot
 inline constexpr Color kRobotOutline{12, 12, 14};
-inline constexpr Color kDribbler{40, 40, 44};           // the bar on the flat front
+// The bar on the flat front: a dark shade of the team colour, so that it never reads as a digit
+// next to a yellow robot's black id.
+inline constexpr Color kBlueDribbler{10, 32, 100};
+inline constexpr Color kYellowDribbler{150, 108, 0};
 inline constexpr Color kDribblerContact{255, 140, 30};  // the bar while it touches the ball
 
 inline constexpr Color kBall{255, 128, 0};
