@@ -9,4 +9,4 @@ add_executable(susano
   planned_commands.cpp
 )
 target_include_directories(susano PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(susano PRIVATE susano_common susano_sim susano_renderings CLI11::CLI11 nlohmann_json::nlohmann_json susano_warnings)
+target_link_libraries(susano PRIVATE susano_common susano_sim susano_scenarios susano_renderings CLI11::CLI11 nlohmann_json::nlohmann_json susano_warnings)

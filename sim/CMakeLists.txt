@@ -10,6 +10,8 @@ add_library(susano_sim
   game_controller.cpp
   game_events.cpp
   game_state.cpp
+  log_recorder.cpp
+  match.cpp
   motion_control.cpp
   packet_delay_queue.cpp
   random.cpp
@@ -18,6 +20,7 @@ add_library(susano_sim
   robot_body.cpp
   sim_config.cpp
   simulator.cpp
+  trace_recorder.cpp
   vision.cpp
   vision_geometry.cpp
   vision_realism.cpp

@@ -26,3 +26,6 @@ susano_add_test(NAME sim_referee_tests
     referee_flow_test.cpp
     referee_fouls_test.cpp
   LIBS susano_sim)
+
+# Tests of the match loop: determinism, observations, trace and SSL log recordings.
+susano_add_test(NAME sim_match_tests SOURCES match_test.cpp LIBS susano_sim susano_scenarios)
