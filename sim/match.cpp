@@ -16,6 +16,11 @@ constexpr double kKickoffLineGap = 0.35;
 constexpr double kKickoffSpacing = 0.45;
 // The keeper starts this far [m] in front of its goal line.
 constexpr double kKeeperStartDepth = 0.15;
+// A robot coming back after a card enters here: this far [m] from the halfway line, in its own
+// half, and this far inside the touch line.
+constexpr double kReentryFromHalfway = 0.5;
+constexpr double kReentryInsideTouchLine = 0.15;
+constexpr double kPi = 3.14159265358979323846;
 
 void fold_hash(std::uint64_t& hash, std::uint64_t value) {
   constexpr std::uint64_t kMix = 0x9e3779b97f4a7c15ull;
@@ -58,7 +63,67 @@ Match::Match(MatchConfig config, Controller& blue, Controller& yellow)
       blue_(blue),
       yellow_(yellow) {
   tick_events_.reserve(256);
+  blue_on_positive_half_ = config_.referee.blue_on_positive_half;
   place_robots_for_kickoff();
+}
+
+void Match::handle_robots() {
+  // What robot handlers do on a real field, and ssl-simulation-controller in simulation.
+  const Referee& message = referee_.message();
+
+  // Sides switched at half time: carry every robot to the mirrored spot on the other half.
+  if (message.blue_team_on_positive_half() != blue_on_positive_half_) {
+    blue_on_positive_half_ = message.blue_team_on_positive_half();
+    for (const RobotState& r : std::vector<RobotState>(simulator_.robots().begin(),
+                                                       simulator_.robots().end())) {
+      RobotTeleport t;
+      t.id = r.id;
+      t.x = -r.position.x();
+      t.y = -r.position.y();
+      t.orientation = std::remainder(r.orientation + kPi, 2.0 * kPi);
+      if (auto error = simulator_.teleport_robot(t)) command_errors_.push_back(error->message);
+    }
+  }
+
+  // Cards: take robots off while a team has more than it may, bring them back in a stoppage.
+  const bool stoppage = message.command() == Referee_Command_STOP ||
+                        message.command() == Referee_Command_HALT;
+  for (TeamColor team : kTeamColors) {
+    const Referee_TeamInfo& info = team == TeamColor::kBlue ? message.blue() : message.yellow();
+    if (!info.has_max_allowed_bots()) continue;
+    const auto allowed = static_cast<int>(info.max_allowed_bots());
+    int present = 0;
+    std::optional<RobotId> last_field_robot;
+    for (const RobotState& r : simulator_.robots()) {
+      if (r.id.team != team) continue;
+      ++present;
+      if (r.id.id != info.goalkeeper()) last_field_robot = r.id;
+    }
+    if (present > allowed && last_field_robot) {
+      RobotTeleport off;
+      off.id = *last_field_robot;
+      off.present = false;
+      (void)simulator_.teleport_robot(off);
+      sent_off_.push_back(*last_field_robot);
+      continue;
+    }
+    if (present < allowed && stoppage) {
+      const auto back = std::find_if(sent_off_.begin(), sent_off_.end(),
+                                     [team](const RobotId& id) { return id.team == team; });
+      if (back == sent_off_.end()) continue;
+      const FieldGeometry& g = config_.sim.geometry;
+      const bool blue = team == TeamColor::kBlue;
+      const int side = blue == blue_on_positive_half_ ? 1 : -1;
+      RobotTeleport on;
+      on.id = *back;
+      on.present = true;
+      on.x = side * kReentryFromHalfway;
+      on.y = -(g.half_width() - kReentryInsideTouchLine);
+      on.orientation = kPi / 2.0;
+      if (auto error = simulator_.teleport_robot(on)) command_errors_.push_back(error->message);
+      sent_off_.erase(back);
+    }
+  }
 }
 
 void Match::place_robots_for_kickoff() {
@@ -130,9 +195,11 @@ bool Match::tick() {
   const auto robots = simulator_.robots();
 
   referee_.update(t, ball, robots, tick_events_);
+  command_errors_.clear();
   while (auto teleport = referee_.take_teleport_request()) {
     if (auto error = simulator_.teleport_ball(*teleport)) command_errors_.push_back(error->message);
   }
+  handle_robots();
 
   vision_.capture(t, simulator_.ball(), simulator_.robots());
   delivered_.clear();
@@ -161,7 +228,6 @@ bool Match::tick() {
 
   blue_command_.clear();
   yellow_command_.clear();
-  command_errors_.clear();
   build_observation(TeamColor::kBlue, observation_);
   blue_.tick(observation_, blue_command_);
   build_observation(TeamColor::kYellow, observation_);

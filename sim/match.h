@@ -100,6 +100,7 @@ class Match {
 
  private:
   void place_robots_for_kickoff();
+  void handle_robots();
   void build_observation(TeamColor team, Observation& observation) const;
   void apply_commands(TeamColor team, const TeamCommand& command);
   void update_summary();
@@ -121,6 +122,8 @@ class Match {
   std::vector<std::string> command_errors_;
   MatchSummary summary_;
   bool ended_ = false;
+  bool blue_on_positive_half_ = false;
+  std::vector<RobotId> sent_off_;  // robots taken off for cards, in the order they left
 };
 
 }  // namespace susano::sim

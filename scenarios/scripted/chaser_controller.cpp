@@ -38,6 +38,11 @@ RobotCommand ChaserController::hold_position(const SeenRobot& robot, Eigen::Vect
   MotionLimits limits = params_.motion;
   limits.max_speed = std::min(limits.max_speed, speed);
   target = inside_field(world_.field(), target, world_.field().max_robot_radius);
+  if (world_.ball() && world_.situation() != GameSituation::kRunning) {
+    // Outside running play the ball is out of bounds for everyone but the kicker.
+    target = route_around(robot.position, target, world_.ball()->position,
+                          params_.stop_distance - params_.route_margin);
+  }
   const Eigen::Vector2d face = world_.ball() ? world_.ball()->position : world_.opponent_goal();
   return velocity_command(robot.id.id,
                           move_to(robot, target, angle_of(face - robot.position), limits));

@@ -16,7 +16,8 @@ struct ChaserParams {
   double approach_distance = 0.05;   // [m] gap behind the ball before the final approach
   double alignment_tolerance = 0.08; // [rad] heading error allowed for the final approach
   double lateral_tolerance = 0.03;   // [m] offset from the kick line allowed for the approach
-  double stop_distance = 0.65;       // [m] from the ball during STOP (rules: 0.5)
+  double stop_distance = 0.8;        // [m] from the ball during STOP (rules: 0.5 from the hull)
+  double route_margin = 0.1;         // [m] robots walk round the ball this much inside that
   double stop_speed = 1.2;           // [m/s] during STOP (rules: 1.5)
   double defense_margin = 0.15;      // [m] field robots keep this far out of defense areas
   MotionLimits motion;

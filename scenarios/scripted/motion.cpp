@@ -42,6 +42,25 @@ Eigen::Vector2d away_from(const Eigen::Vector2d& ball, const Eigen::Vector2d& ta
   return ball + direction * distance;
 }
 
+Eigen::Vector2d route_around(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                             const Eigen::Vector2d& obstacle, double radius) {
+  // Waypoints sit a little outside the circle and this far round it [rad], so that the robot
+  // walks round the obstacle in a few steps.
+  constexpr double kClearance = 1.15;
+  constexpr double kStepAngle = 0.6;
+  const Eigen::Vector2d offset = from - obstacle;
+  const double distance = offset.norm();
+  if (distance < radius) {
+    const Eigen::Vector2d out =
+        distance > 1e-9 ? Eigen::Vector2d(offset / distance) : Eigen::Vector2d(1.0, 0.0);
+    return obstacle + out * radius * kClearance;
+  }
+  if (point_segment_distance(obstacle, Segment{from, to}) >= radius) return to;
+  const double turn = normalize_angle(angle_of(to - obstacle) - angle_of(offset));
+  const double step = std::copysign(std::min(kStepAngle, std::abs(turn)), turn);
+  return obstacle + unit_vector(angle_of(offset) + step) * radius * kClearance;
+}
+
 Eigen::Vector2d inside_field(const FieldGeometry& field, Eigen::Vector2d target, double margin) {
   target.x() = std::clamp(target.x(), -field.half_length() + margin, field.half_length() - margin);
   target.y() = std::clamp(target.y(), -field.half_width() + margin, field.half_width() - margin);

@@ -30,6 +30,12 @@ Eigen::Vector2d outside_defense_areas(const FieldGeometry& field, Eigen::Vector2
 Eigen::Vector2d away_from(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
                           double distance);
 
+/// Where to head for on the way from `from` to `to` so as to stay `radius` [m] away from
+/// `obstacle`: `to` itself when the straight way is clear, else a point further round the
+/// obstacle on the shorter side (or straight out when `from` is already too close).
+Eigen::Vector2d route_around(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                             const Eigen::Vector2d& obstacle, double radius);
+
 /// A target inside the field lines, `margin` [m] in from them.
 Eigen::Vector2d inside_field(const FieldGeometry& field, Eigen::Vector2d target, double margin);
 
