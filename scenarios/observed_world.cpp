@@ -103,13 +103,17 @@ void ObservedWorld::update(const Observation& observation) {
 void ObservedWorld::update_situation(const Observation& observation) {
   situation_ = referee_.situation();
   if (!observation.referee) return;
-  if (observation.referee->command_counter() != command_counter_ || !ball_at_command_) {
+  if (!command_time_ || observation.referee->command_counter() != command_counter_) {
     command_counter_ = observation.referee->command_counter();
+    command_time_ = observation.time;
     ball_at_command_.reset();
-    if (ball_) ball_at_command_ = ball_->position;
   }
-  if (becomes_running_when_kicked(situation_) && ball_ && ball_at_command_ &&
-      (ball_->position - *ball_at_command_).norm() > kInPlayDistance) {
+  if (!ball_at_command_ && ball_) ball_at_command_ = ball_->position;
+  const bool moved = ball_ && ball_at_command_ &&
+                     (ball_->position - *ball_at_command_).norm() > kInPlayDistance;
+  // A kick not taken in time puts the ball in play too (rules 5.4: 5 s in A, 10 s in B).
+  const bool late = observation.time - *command_time_ > kick_timeout();
+  if (becomes_running_when_kicked(situation_) && (moved || late)) {
     situation_ = GameSituation::kRunning;
   }
 }

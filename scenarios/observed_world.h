@@ -68,6 +68,13 @@ class ObservedWorld {
   GameSituation situation_ = GameSituation::kHalt;
   std::uint32_t command_counter_ = 0;
   std::optional<Eigen::Vector2d> ball_at_command_;  // where the ball was when the command came
+  std::optional<double> command_time_;              // [s] when the command came
+
+  /// Time [s] to take a kickoff or free kick before the ball is in play anyway (rules 5.4).
+  double kick_timeout() const {
+    constexpr double kDivisionA = 5.0, kDivisionB = 10.0;  // [s]
+    return field_.division == Division::kA ? kDivisionA : kDivisionB;
+  }
 };
 
 }  // namespace susano::scenarios

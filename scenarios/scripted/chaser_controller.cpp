@@ -33,6 +33,27 @@ RobotCommand velocity_command(std::uint32_t id, const GlobalVelocity& v) {
 ChaserController::ChaserController(TeamColor team, ChaserParams params)
     : world_(team), params_(params) {}
 
+Eigen::Vector2d ChaserController::waiting_spot(const Eigen::Vector2d& ball,
+                                              const Eigen::Vector2d& own_goal, int index) const {
+  // Spots alternate left and right of the line from the ball to our goal. Near a corner some of
+  // them lie outside the field: keep turning until one is inside and legal.
+  constexpr int kTries = 12;
+  const FieldGeometry& field = world_.field();
+  const double base = angle_of(own_goal - ball);
+  const double side = index % 2 ? 1.0 : -1.0;
+  for (int k = 0; k < kTries; ++k) {
+    const double angle = base + side * kSpreadAngle * ((index + 1) / 2 + k);
+    const Eigen::Vector2d spot = ball + params_.stop_distance * unit_vector(angle);
+    if (field.in_field(spot, -field.max_robot_radius) &&
+        !field.in_defense_area(1, spot, params_.defense_margin) &&
+        !field.in_defense_area(-1, spot, params_.defense_margin)) {
+      return spot;
+    }
+  }
+  // Nowhere round the ball: wait towards the middle of the field.
+  return ball + params_.stop_distance * (Eigen::Vector2d(0.0, 0.0) - ball).normalized();
+}
+
 RobotCommand ChaserController::hold_position(const SeenRobot& robot, Eigen::Vector2d target,
                                              double speed) const {
   MotionLimits limits = params_.motion;
@@ -133,13 +154,8 @@ void ChaserController::tick(const Observation& observation, TeamCommand& command
       continue;
     }
     const bool taker = &robot == closest;
-    // A place around the ball on our side, each robot at its own angle.
-    const double angle = angle_of(own_goal - ball) +
-                         kSpreadAngle * ((spread_index + 1) / 2) * (spread_index % 2 ? 1 : -1);
-    ++spread_index;
-    const Eigen::Vector2d around_ball = ball + params_.stop_distance * unit_vector(angle);
-    const Eigen::Vector2d waiting = outside_defense_areas(
-        world_.field(), around_ball, params_.defense_margin);
+    // A place around the ball on our side, each robot at its own angle, inside the field.
+    const Eigen::Vector2d waiting = waiting_spot(ball, own_goal, spread_index++);
 
     switch (situation) {
       case GameSituation::kRunning:

@@ -34,6 +34,8 @@ class ChaserController : public Controller {
   RobotCommand kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                  const Eigen::Vector2d& aim) const;
   RobotCommand keeper(const SeenRobot& robot) const;
+  Eigen::Vector2d waiting_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& own_goal,
+                               int index) const;
   RobotCommand hold_position(const SeenRobot& robot, Eigen::Vector2d target, double speed) const;
 
   ObservedWorld world_;
