@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "common/field_geometry_proto.h"
 
@@ -32,16 +31,22 @@ bool becomes_running_when_kicked(GameSituation s) {
   }
 }
 
-// The latest frame of each camera among this tick's detections.
-std::vector<const SSL_DetectionFrame*> latest_per_camera(const Observation& observation) {
-  std::map<std::uint32_t, const SSL_DetectionFrame*> latest;
+// The latest frame of each camera among this tick's detections, in order of camera id.
+void latest_per_camera(const Observation& observation,
+                       std::vector<const SSL_DetectionFrame*>& frames) {
+  frames.clear();
   for (const SSL_DetectionFrame& frame : observation.detections) {
-    auto& slot = latest[frame.camera_id()];
-    if (slot == nullptr || frame.t_capture() >= slot->t_capture()) slot = &frame;
+    const auto same_camera = std::find_if(frames.begin(), frames.end(), [&](const auto* f) {
+      return f->camera_id() == frame.camera_id();
+    });
+    if (same_camera == frames.end()) {
+      frames.push_back(&frame);
+    } else if (frame.t_capture() >= (*same_camera)->t_capture()) {
+      *same_camera = &frame;
+    }
   }
-  std::vector<const SSL_DetectionFrame*> frames;
-  for (const auto& [camera, frame] : latest) frames.push_back(frame);
-  return frames;
+  std::sort(frames.begin(), frames.end(),
+            [](const auto* a, const auto* b) { return a->camera_id() < b->camera_id(); });
 }
 
 }  // namespace
@@ -59,7 +64,8 @@ void ObservedWorld::update(const Observation& observation) {
   }
   if (observation.referee) referee_.update(*observation.referee);
 
-  const auto frames = latest_per_camera(observation);
+  latest_per_camera(observation, frames_);
+  const auto& frames = frames_;
   if (frames.empty()) {  // nothing new this tick: keep the last picture
     update_situation(observation);
     return;
@@ -120,25 +126,23 @@ void ObservedWorld::update_situation(const Observation& observation) {
 
 void ObservedWorld::merge_robots(const std::vector<const SSL_DetectionFrame*>& frames, bool blue,
                                  std::vector<SeenRobot>& robots, double dt) {
-  struct Sum {
-    Eigen::Vector2d position = Eigen::Vector2d::Zero();
-    Eigen::Vector2d heading = Eigen::Vector2d::Zero();
-    int count = 0;
-  };
-  std::map<std::uint32_t, Sum> sums;
+  // Sums per pattern id, reused: no allocation per tick.
+  for (RobotSum& sum : sums_) sum = RobotSum{};
   for (const SSL_DetectionFrame* frame : frames) {
     for (const SSL_DetectionRobot& r : blue ? frame->robots_blue() : frame->robots_yellow()) {
       if (!r.has_robot_id() || r.robot_id() > kMaxRobotId) continue;
-      Sum& s = sums[r.robot_id()];
+      RobotSum& s = sums_[r.robot_id()];
       s.position += Eigen::Vector2d(r.x(), r.y()) * kMetresPerMillimetre;
       s.heading += Eigen::Vector2d(std::cos(r.orientation()), std::sin(r.orientation()));
       ++s.count;
     }
   }
-  std::vector<SeenRobot> merged;
-  merged.reserve(sums.size());
+  std::vector<SeenRobot>& merged = merged_;
+  merged.clear();
   const TeamColor team = blue ? TeamColor::kBlue : TeamColor::kYellow;
-  for (const auto& [id, s] : sums) {
+  for (std::uint32_t id = 0; id <= kMaxRobotId; ++id) {
+    const RobotSum& s = sums_[id];
+    if (s.count == 0) continue;
     SeenRobot robot;
     robot.id = {team, id};
     robot.position = s.position / s.count;

@@ -3,6 +3,7 @@
 // filtering beyond averaging); the AI has its own tracker.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -57,7 +58,16 @@ class ObservedWorld {
   void merge_robots(const std::vector<const SSL_DetectionFrame*>& frames, bool blue,
                     std::vector<SeenRobot>& robots, double dt);
 
+  struct RobotSum {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Vector2d heading = Eigen::Vector2d::Zero();
+    int count = 0;
+  };
+
   TeamColor own_color_;
+  std::vector<const SSL_DetectionFrame*> frames_;    // this tick's latest frame per camera
+  std::array<RobotSum, kMaxRobotId + 1> sums_{};      // per pattern id, reused every tick
+  std::vector<SeenRobot> merged_;                     // scratch, swapped with own_ / opponents_
   double time_ = 0.0;
   FieldGeometry field_ = FieldGeometry::division_b();
   bool field_from_packet_ = false;

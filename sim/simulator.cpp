@@ -33,9 +33,10 @@ constexpr double kSafeTeleportGap = 0.01;
 constexpr double kParkingDistance = 100.0;
 // A robot carries its ball-facing hull while the ball's centre is closer than this [m], and
 // drops it beyond the second distance. Ball and robot close in at most about 10 m/s, 5 cm per
-// step: the hull is there many steps before they can touch.
-constexpr double kHullAttachDistance = 0.6;
-constexpr double kHullDetachDistance = 0.8;
+// step, and Box2D finds the new fixture's contacts one step later: at 0.3 m between centres the
+// hull is there at least two steps before the surfaces (0.11 m apart at contact) can touch.
+constexpr double kHullAttachDistance = 0.3;
+constexpr double kHullDetachDistance = 0.4;
 // Distance standing for "no ball anywhere near" [m].
 constexpr double kNoBall = 1e9;
 
@@ -47,12 +48,19 @@ SimError nonfinite(const std::string& field, double value) {
   return {"SUSANO_NONFINITE_VALUE", field + " must be a finite number, got " + std::to_string(value)};
 }
 
-// First non-finite value among `values`, as an error naming its field.
-SimResult check_finite(std::initializer_list<std::pair<const char*, double>> values,
-                       const std::string& prefix) {
-  for (const auto& [name, value] : values) {
-    if (!std::isfinite(value)) return nonfinite(prefix + name, value);
+using NamedValue = std::pair<const char*, double>;
+
+// The first non-finite value among `values`, with its field's name.
+std::optional<NamedValue> first_nonfinite(std::initializer_list<NamedValue> values) {
+  for (const NamedValue& v : values) {
+    if (!std::isfinite(v.second)) return v;
   }
+  return std::nullopt;
+}
+
+// First non-finite value among `values`, as an error naming its field after `prefix`.
+SimResult check_finite(std::initializer_list<NamedValue> values, const std::string& prefix) {
+  if (auto bad = first_nonfinite(values)) return nonfinite(prefix + bad->first, bad->second);
   return std::nullopt;
 }
 
@@ -286,58 +294,56 @@ std::optional<RobotState> Simulator::robot(RobotId id) const {
 }
 
 SimResult Simulator::command(TeamColor team, const RobotCommand& command) {
-  const RobotId id{team, command.id};
-  const std::string prefix = "command for " + std::string(to_string(team)) + " robot " +
-                             std::to_string(command.id) + ": ";
+  // Messages are built only when there is an error: commands arrive many times a second.
+  const auto error = [&](const char* code, const std::string& what) {
+    return SimError{code, "command for " + std::string(to_string(team)) + " robot " +
+                              std::to_string(command.id) + ": " + what};
+  };
+  const auto nonfinite_error = [&](const NamedValue& bad) {
+    return error("SUSANO_NONFINITE_VALUE", std::string(bad.first) +
+                                               " must be a finite number, got " +
+                                               std::to_string(bad.second));
+  };
   if (command.id > kMaxRobotId) {
-    return SimError{"SUSANO_BAD_ROBOT_ID",
-                    prefix + "id must be at most " + std::to_string(kMaxRobotId)};
+    return error("SUSANO_BAD_ROBOT_ID", "id must be at most " + std::to_string(kMaxRobotId));
   }
-  SimResult problem = std::visit(
-      [&](const auto& move) -> SimResult {
+  const std::optional<NamedValue> bad_move = std::visit(
+      [](const auto& move) -> std::optional<NamedValue> {
         using T = std::decay_t<decltype(move)>;
         if constexpr (std::is_same_v<T, LocalVelocity>) {
-          return check_finite({{"local_velocity.forward", move.forward},
-                               {"local_velocity.left", move.left},
-                               {"local_velocity.angular", move.angular}},
-                              prefix);
+          return first_nonfinite({{"local_velocity.forward", move.forward},
+                                  {"local_velocity.left", move.left},
+                                  {"local_velocity.angular", move.angular}});
         } else if constexpr (std::is_same_v<T, GlobalVelocity>) {
-          return check_finite({{"global_velocity.x", move.x},
-                               {"global_velocity.y", move.y},
-                               {"global_velocity.angular", move.angular}},
-                              prefix);
+          return first_nonfinite({{"global_velocity.x", move.x},
+                                  {"global_velocity.y", move.y},
+                                  {"global_velocity.angular", move.angular}});
         } else if constexpr (std::is_same_v<T, WheelVelocity>) {
-          return check_finite({{"wheel_velocity.front_right", move.front_right},
-                               {"wheel_velocity.back_right", move.back_right},
-                               {"wheel_velocity.back_left", move.back_left},
-                               {"wheel_velocity.front_left", move.front_left}},
-                              prefix);
+          return first_nonfinite({{"wheel_velocity.front_right", move.front_right},
+                                  {"wheel_velocity.back_right", move.back_right},
+                                  {"wheel_velocity.back_left", move.back_left},
+                                  {"wheel_velocity.front_left", move.front_left}});
         } else {
           return std::nullopt;
         }
       },
       command.move);
-  if (problem) return problem;
-  if (auto bad = check_finite({{"kick_speed", command.kick_speed},
-                               {"kick_angle", command.kick_angle},
-                               {"dribbler_speed", command.dribbler_speed}},
-                              prefix)) {
-    return bad;
+  if (bad_move) return nonfinite_error(*bad_move);
+  if (auto bad = first_nonfinite({{"kick_speed", command.kick_speed},
+                                  {"kick_angle", command.kick_angle},
+                                  {"dribbler_speed", command.dribbler_speed}})) {
+    return nonfinite_error(*bad);
   }
-  if (command.kick_speed < 0.0) {
-    return SimError{"SUSANO_BAD_KICK", prefix + "kick_speed must not be negative"};
-  }
+  if (command.kick_speed < 0.0) return error("SUSANO_BAD_KICK", "kick_speed must not be negative");
   if (command.kick_angle < 0.0 || command.kick_angle > kMaxKickAngle) {
-    return SimError{"SUSANO_BAD_KICK", prefix + "kick_angle must be between 0 and " +
-                                           std::to_string(kMaxKickAngle) + " degrees"};
+    return error("SUSANO_BAD_KICK",
+                 "kick_angle must be between 0 and " + std::to_string(kMaxKickAngle) + " degrees");
   }
   if (command.dribbler_speed < 0.0) {
-    return SimError{"SUSANO_BAD_DRIBBLER", prefix + "dribbler_speed must not be negative"};
+    return error("SUSANO_BAD_DRIBBLER", "dribbler_speed must not be negative");
   }
-  Robot& robot = robots_[slot(id)];
-  if (!robot.present()) {
-    return SimError{"SUSANO_ROBOT_ABSENT", prefix + "the robot is not on the field"};
-  }
+  Robot& robot = robots_[slot({team, command.id})];
+  if (!robot.present()) return error("SUSANO_ROBOT_ABSENT", "the robot is not on the field");
   robot.set_command(command, time_);
   return std::nullopt;
 }

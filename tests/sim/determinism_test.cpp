@@ -15,7 +15,7 @@ constexpr double kSceneSeconds = 60.0;
 constexpr int kRobotsPerTeam = 11;
 // Hash of the final state on x86-64 Debian 12 (gcc 12, libbox2d 2.4.1). If a deliberate change
 // to the physics alters it, update it here and say why in the commit message.
-constexpr std::uint64_t kStoredHash = 0x55ea6964d44d2536ull;
+constexpr std::uint64_t kStoredHash = 0xb141ef4731a3e768ull;
 
 // The scripted scene: every robot drives a pattern of its own, kicks when it can, and dribbles
 // now and then; the ball starts in the centre.
