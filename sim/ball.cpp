@@ -51,12 +51,13 @@ BallState Ball::state() const { return {position(), velocity(), z_, vz_, phase_}
 
 void Ball::start_sliding(double speed) {
   phase_start_speed_ = speed;
+  phase_start_ = BallPhase::kSliding;
   phase_ = speed > 0.0 ? BallPhase::kSliding : BallPhase::kStopped;
 }
 
 void Ball::start_rolling(double speed) {
-  // A phase that starts at the switch speed rolls from the beginning.
-  phase_start_speed_ = speed / model_.params().straight.k_switch;
+  phase_start_speed_ = speed;
+  phase_start_ = BallPhase::kRolling;
   phase_ = speed > 0.0 ? BallPhase::kRolling : BallPhase::kStopped;
 }
 
@@ -102,20 +103,23 @@ void Ball::before_step(double dt) {
     const double speed = v.norm();
     if (speed > 0.0) {
       // Two-phase friction opposite to the motion, never more than what stops the ball.
-      double deceleration = model_.deceleration(phase_start_speed_, speed);
-      // The switch to rolling falls inside this step: slide until the switch speed, roll after.
-      const double switch_speed = model_.params().straight.k_switch * phase_start_speed_;
-      const double acc_slide = model_.params().straight.acc_slide;
-      if (speed > switch_speed && speed - acc_slide * dt < switch_speed) {
-        const double sliding_time = (speed - switch_speed) / acc_slide;
-        deceleration =
-            ((speed - switch_speed) + model_.params().straight.acc_roll * (dt - sliding_time)) / dt;
+      double deceleration = model_.deceleration(phase_start_speed_, speed, phase_start_);
+      const bool sliding = phase_start_ == BallPhase::kSliding &&
+                           speed > model_.params().straight.k_switch * phase_start_speed_;
+      if (sliding) {
+        // The switch to rolling falls inside this step: slide until the switch speed, roll after.
+        const double switch_speed = model_.params().straight.k_switch * phase_start_speed_;
+        const double acc_slide = model_.params().straight.acc_slide;
+        if (speed - acc_slide * dt < switch_speed) {
+          const double sliding_time = (speed - switch_speed) / acc_slide;
+          deceleration =
+              ((speed - switch_speed) + model_.params().straight.acc_roll * (dt - sliding_time)) /
+              dt;
+        }
       }
       deceleration = std::min(deceleration, speed / dt);
       force -= mass_ * deceleration * (v / speed);
-      phase_ = speed > model_.params().straight.k_switch * phase_start_speed_
-                   ? BallPhase::kSliding
-                   : BallPhase::kRolling;
+      phase_ = sliding ? BallPhase::kSliding : BallPhase::kRolling;
     }
   }
   const Eigen::Vector2d v_now = velocity();  // a touchdown may have damped it
