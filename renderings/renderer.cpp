@@ -29,6 +29,16 @@ constexpr double kCullMargin = 1.0;           // [m] beyond the shown world noth
 constexpr float kDribblerSpan = 0.9f;         // of the flat front's width
 constexpr float kMarkerLineFraction = 0.35f;  // of a marker's size: its stroke width
 constexpr char kSeparator[] = "  \u00b7  ";   // between parts of a header row
+// Smallest sizes [px] of markers, dashes and arrows on small images, so that they stay visible.
+constexpr float kMinMarkerPx = 2.0f;
+constexpr float kMinDashPx = 2.0f;
+constexpr float kMinDashGapPx = 1.0f;
+constexpr float kMinArrowPx = 3.0f;
+constexpr float kMinLabelGapPx = 1.0f;
+constexpr float kPlacementCross = 0.5f;  // half span of the placement cross, of the ring radius
+constexpr float kMinBallCore = 0.5f;     // the orange part, at least this fraction of the radius
+constexpr int kMinHullSteps = 3;         // segments of the hull's arc, however small the robot
+constexpr float kChannelMax = 255.0f;
 
 Color team_color(TeamColor team) {
   return team == TeamColor::kBlue ? style::kBlue : style::kYellow;
@@ -178,10 +188,10 @@ class Painter {
     Color color = style::kPlacement;
     if (referee.command.ends_with("_BLUE")) color = style::kBlueLight;
     if (referee.command.ends_with("_YELLOW")) color = style::kYellowLight;
-    const float r =
-        std::max(l_.pixels(style::kPlacementRadius), l_.reference(style::kMinMarkerSize, 2.0f));
+    const float r = std::max(l_.pixels(style::kPlacementRadius),
+                             l_.reference(style::kMinMarkerSize, kMinMarkerPx));
     list_.ring(px(p), r, l_.reference(style::kAnnotationLineWidth, style::kMinFloor), color);
-    cross(px(p), r * 0.5f, color);
+    cross(px(p), r * kPlacementCross, color);
   }
 
   void cross(Vec2 at, float half, Color color) {
@@ -201,15 +211,15 @@ class Painter {
     const Annotations& a = frame.annotations(team);
     const Color light = team_light(team);
     const float thin = l_.reference(style::kAnnotationLineWidth, style::kMinFloor);
-    const float marker =
-        std::max(l_.pixels(style::kTargetCrossSize), l_.reference(style::kMinMarkerSize, 2.0f));
+    const float marker = std::max(l_.pixels(style::kTargetCrossSize),
+                                  l_.reference(style::kMinMarkerSize, kMinMarkerPx));
     for (const RobotAnnotation& ra : a.robots) {
       if (!ra.target || !l_.in_view(ra.target->x(), ra.target->y(), kCullMargin)) continue;
       const Vec2 target = px(*ra.target);
       if (const TraceRobot* r = find_robot(frame, team, ra.id);
           r && l_.in_view(r->x, r->y, kCullMargin)) {
-        list_.dashed_line(px(r->x, r->y), target, thin, l_.reference(style::kDash, 2.0f),
-                          l_.reference(style::kDashGap, 1.0f),
+        list_.dashed_line(px(r->x, r->y), target, thin, l_.reference(style::kDash, kMinDashPx),
+                          l_.reference(style::kDashGap, kMinDashGapPx),
                           light.with_alpha(style::kTargetLineAlpha));
       }
       cross(target, marker, light.with_alpha(style::kAnnotationAlpha));
@@ -219,20 +229,20 @@ class Painter {
       if (l_.in_view(from.x(), from.y(), kCullMargin) && l_.in_view(to.x(), to.y(), kCullMargin)) {
         const Vec2 p0 = px(from);
         const Vec2 p1 = px(to);
-        const float arrow = l_.reference(style::kArrowLength, 3.0f);
+        const float arrow = l_.reference(style::kArrowLength, kMinArrowPx);
         const Vec2 d = normalized(p1 - p0);
         const Color c = light.with_alpha(style::kAnnotationAlpha);
         if (length(p1 - p0) > arrow) {
           list_.line(p0, p1 - d * arrow, l_.reference(style::kPassLineWidth, style::kMinFloor), c);
         }
-        list_.arrow_head(p1, d, arrow, l_.reference(style::kArrowWidth, 3.0f), c);
+        list_.arrow_head(p1, d, arrow, l_.reference(style::kArrowWidth, kMinArrowPx), c);
       }
     }
     if (a.intercept_point &&
         l_.in_view(a.intercept_point->x(), a.intercept_point->y(), kCullMargin)) {
       const Vec2 p = px(*a.intercept_point);
-      const float r =
-          std::max(l_.pixels(style::kInterceptRadius), l_.reference(style::kMinMarkerSize, 2.0f));
+      const float r = std::max(l_.pixels(style::kInterceptRadius),
+                               l_.reference(style::kMinMarkerSize, kMinMarkerPx));
       const Color c = light.with_alpha(style::kAnnotationAlpha);
       list_.ring(p, r, thin, c);
       list_.disc(p, thin, c);
@@ -285,7 +295,7 @@ class Painter {
     const float r = ball_radius(b.z);
     const float outline = l_.reference(style::kBallOutlineWidth, style::kMinFloor / 2.0f);
     list_.disc(px(b.x, b.y), r, style::kBallOutline);
-    list_.disc(px(b.x, b.y), std::max(r - outline, r / 2.0f), style::kBall);
+    list_.disc(px(b.x, b.y), std::max(r - outline, r * kMinBallCore), style::kBall);
   }
 
   // The hull of a robot: a circle of `radius` cut flat at `front` from the centre along the
@@ -294,8 +304,8 @@ class Painter {
     const double cut = std::acos(std::clamp(static_cast<double>(front / radius), -1.0, 1.0));
     const int n = list_.circle_segments(radius);
     hull_.clear();
-    const int steps =
-        std::max(3, static_cast<int>(std::ceil(n * (2.0 * pi - 2.0 * cut) / (2.0 * pi))));
+    const int steps = std::max(
+        kMinHullSteps, static_cast<int>(std::ceil(n * (2.0 * pi - 2.0 * cut) / (2.0 * pi))));
     for (int i = 0; i <= steps; ++i) {
       const double a = theta + cut + (2.0 * pi - 2.0 * cut) * i / steps;
       hull_.push_back({center.x + radius * static_cast<float>(std::cos(a)),
@@ -350,8 +360,9 @@ class Painter {
       const TraceRobot* r = find_robot(frame, team, ra.id);
       if (r == nullptr || !l_.in_view(r->x, r->y, kCullMargin)) continue;
       const Vec2 c = px(r->x, r->y);
-      text_with_shadow(label, c + Vec2{radius + l_.reference(3.0f, 1.0f), radius}, size,
-                       team_light(team), FontFace::kRegular, Align::kLeft, VAlign::kMiddle);
+      text_with_shadow(label,
+                       c + Vec2{radius + l_.reference(style::kLabelGap, kMinLabelGapPx), radius},
+                       size, team_light(team), FontFace::kRegular, Align::kLeft, VAlign::kMiddle);
     }
   }
 
@@ -372,7 +383,7 @@ class Painter {
       const std::string score =
           std::to_string(ref.blue_score) + " : " + std::to_string(ref.yellow_score);
       const float half_score = text_.measure(score, large, FontFace::kBold) / 2.0f;
-      const float gap = large * 0.6f;
+      const float gap = large * style::kScoreGap;
       text_.draw(list_, score, {w / 2.0f, row1}, large, style::kHeaderText, FontFace::kBold,
                  Align::kCenter);
       text_.draw(list_, "BLUE", {w / 2.0f - half_score - gap, row1}, large, style::kBlueLight,
@@ -459,8 +470,8 @@ const Image& Renderer::render(const TraceFrame& frame, const FieldGeometry& fiel
   }
 
   m.context.begin_frame();
-  glClearColor(style::kCarpet.r / 255.0f, style::kCarpet.g / 255.0f, style::kCarpet.b / 255.0f,
-               1.0f);
+  glClearColor(style::kCarpet.r / kChannelMax, style::kCarpet.g / kChannelMax,
+               style::kCarpet.b / kChannelMax, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   m.text.upload_and_bind();
   const std::span<const Vertex> v = m.list.vertices();

@@ -88,5 +88,7 @@ inline constexpr float kRobotIdText = 1.2f;        // of the robot radius [px]
 inline constexpr float kRobotIdMaxWidth = 1.45f;   // of the robot radius: widest id
 inline constexpr float kAnnotationText = 11.0f;    // [reference px]
 inline constexpr float kMinAnnotationText = 8.0f;  // [px] below this it is not drawn
+inline constexpr float kLabelGap = 3.0f;           // [reference px] robot edge to its label
+inline constexpr float kScoreGap = 0.6f;           // team name to score, of the text size
 
 }  // namespace susano::render::style
