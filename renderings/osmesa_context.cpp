@@ -190,3 +190,12 @@ void OsMesaContext::finish_frame(Image& image) {
 }
 
 }  // namespace susano::render
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer: OSMesaMakeCurrent keeps a record per (buffer, size, format) in a global list that
+// Mesa never frees (there is no API to), so every context made leaves about 200 bytes behind at
+// exit. This suppresses memory allocated inside libOSMesa (its symbols are stripped, so it cannot
+// be narrower), for every program that renders (tests, `susano` under the asan preset), without an
+// environment variable. Leaks allocated by Susano's own code are still reported.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
