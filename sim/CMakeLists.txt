@@ -1,13 +1,29 @@
-# susano_sim: the simulated world on Box2D (physics), and later vision, referee and the match loop.
+# susano_sim: the simulated world on Box2D (physics), the referee (game controller and automatic
+# referee), the simulated vision and the match loop.
 add_library(susano_sim
+  autoref.cpp
   ball.cpp
+  ball_placement.cpp
+  camera.cpp
   contact_router.cpp
   field_bodies.cpp
+  game_controller.cpp
+  game_events.cpp
+  game_state.cpp
+  log_recorder.cpp
+  match.cpp
   motion_control.cpp
+  packet_delay_queue.cpp
+  random.cpp
+  referee_config.cpp
   robot.cpp
   robot_body.cpp
   sim_config.cpp
   simulator.cpp
+  trace_recorder.cpp
+  vision.cpp
+  vision_geometry.cpp
+  vision_realism.cpp
   wheel_kinematics.cpp
 )
 target_link_libraries(susano_sim
@@ -16,6 +32,6 @@ target_link_libraries(susano_sim
 
 if(SUSANO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(sim_benchmark bench/step_benchmark.cpp)
+  add_executable(sim_benchmark bench/step_benchmark.cpp bench/vision_benchmark.cpp)
   target_link_libraries(sim_benchmark PRIVATE susano_sim benchmark::benchmark susano_warnings)
 endif()

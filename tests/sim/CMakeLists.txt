@@ -8,3 +8,24 @@ susano_add_test(NAME sim_physics_tests
     kicker_dribbler_test.cpp
     robot_physics_test.cpp
   LIBS susano_sim)
+
+# Tests of the simulated vision: cameras, realism, random numbers, the delay queue, frames.
+susano_add_test(NAME sim_vision_tests
+  SOURCES
+    camera_test.cpp
+    packet_delay_queue_test.cpp
+    random_test.cpp
+    vision_realism_test.cpp
+    vision_test.cpp
+  LIBS susano_sim)
+
+# Tests of the referee: game controller flow, automatic referee fouls, placement positions.
+susano_add_test(NAME sim_referee_tests
+  SOURCES
+    ball_placement_test.cpp
+    referee_flow_test.cpp
+    referee_fouls_test.cpp
+  LIBS susano_sim)
+
+# Tests of the match loop: determinism, observations, trace and SSL log recordings.
+susano_add_test(NAME sim_match_tests SOURCES match_test.cpp LIBS susano_sim susano_scenarios)
