@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ssl_gc_referee_message.pb.h"
+
 namespace susano {
 namespace {
 
@@ -224,9 +226,18 @@ TraceRobot read_robot(const Json& v, const std::string& path) {
 TraceReferee read_referee(const Json& v, const std::string& path) {
   expect_object(v, path);
   TraceReferee r;
-  // Empty names mean "not known" (an SSL log without referee messages).
+  // Empty names mean "not known" (an SSL log without referee messages); others must be the
+  // protobuf enum names.
   r.stage = read_string(require(v, "stage", path), join(path, "stage"));
+  Referee::Stage stage{};
+  if (!r.stage.empty() && !Referee::Stage_Parse(r.stage, &stage)) {
+    fail(join(path, "stage"), "\"" + r.stage + "\" is not a Referee.Stage name");
+  }
   r.command = read_string(require(v, "command", path), join(path, "command"));
+  Referee::Command command{};
+  if (!r.command.empty() && !Referee::Command_Parse(r.command, &command)) {
+    fail(join(path, "command"), "\"" + r.command + "\" is not a Referee.Command name");
+  }
   constexpr std::uint64_t kMaxScore = std::numeric_limits<std::uint32_t>::max();
   r.blue_score = static_cast<std::uint32_t>(
       read_unsigned(require(v, "blue_score", path), join(path, "blue_score"), kMaxScore));

@@ -256,9 +256,10 @@ TEST(Trace, FieldOfEveryMemberRoundTrips) {
 
 TEST(Trace, PartialFieldTakesTheDivisionPreset) {
   std::optional<FieldGeometry> field;
-  parse_json_line(R"({"t":0,"field":{"division":"A","goal_width":2.0},"robots":[],)"
-                  R"("referee":{"stage":"S","command":"HALT","blue_score":0,"yellow_score":0}})",
-                  &field);
+  parse_json_line(
+      R"({"t":0,"field":{"division":"A","goal_width":2.0},"robots":[],)"
+      R"("referee":{"stage":"NORMAL_FIRST_HALF","command":"HALT","blue_score":0,"yellow_score":0}})",
+      &field);
   ASSERT_TRUE(field);
   EXPECT_EQ(field->division, Division::kA);
   EXPECT_EQ(field->goal_width, 2.0);
@@ -292,6 +293,8 @@ TEST(Trace, ErrorsNameTheMember) {
             "robots[0].ball_contact");
   EXPECT_EQ(error_field(replace(line, "\"command\":\"BALL_PLACEMENT_BLUE\",", "")),
             "referee.command");
+  EXPECT_EQ(error_field(replace(line, "\"BALL_PLACEMENT_BLUE\"", "\"STOPP\"")), "referee.command");
+  EXPECT_EQ(error_field(replace(line, "\"NORMAL_FIRST_HALF\"", "\"FIRST_HALF\"")), "referee.stage");
   EXPECT_EQ(error_field(replace(line, "\"blue_score\":2", "\"blue_score\":-2")),
             "referee.blue_score");
   EXPECT_EQ(error_field(replace(line, "[1.5,-2.0]", "[1.5]")), "referee.designated_position");
