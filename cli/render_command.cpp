@@ -2,6 +2,7 @@
 // contact sheet and a video, off-screen.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -94,6 +95,9 @@ int run_render(const RenderCommandOptions& o) {
                 "scripts/install-deps); no frames rendered");
   }
 
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.input, ec))
+    return fail(o.input + ": is a directory, not a file");
   std::unique_ptr<FrameSource> source;
   LogSource* log = nullptr;
   switch (render::detect_input_kind(o.input)) {

@@ -133,9 +133,11 @@ OsMesaContext::OsMesaContext(ImageSize size, int supersample)
 
 OsMesaContext::~OsMesaContext() {
   if (context_ == nullptr) return;
-  make_current();
-  glDeleteRenderbuffers(1, &color_buffer_);
-  glDeleteFramebuffers(1, &framebuffer_);
+  // The framebuffer objects belong to this context: delete them while it is current.
+  if (OSMesaMakeCurrent(context_, default_buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) != 0) {
+    glDeleteRenderbuffers(1, &color_buffer_);
+    glDeleteFramebuffers(1, &framebuffer_);
+  }
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   OSMesaDestroyContext(context_);
 }
@@ -197,5 +199,7 @@ void OsMesaContext::finish_frame(Image& image) {
 // exit. This suppresses memory allocated inside libOSMesa (its symbols are stripped, so it cannot
 // be narrower), for every program that renders (tests, `susano` under the asan preset), without an
 // environment variable. Leaks allocated by Susano's own code are still reported.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
 #endif

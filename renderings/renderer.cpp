@@ -438,6 +438,16 @@ struct Renderer::Impl {
     glEnableClientState(GL_COLOR_ARRAY);
   }
 
+  // The glyph texture belongs to this context: make it current before `text` deletes it (another
+  // renderer's context may be current).
+  ~Impl() {
+    try {
+      context.make_current();
+    } catch (const RenderError&) {
+      // Nothing to do: the context is destroyed next in any case.
+    }
+  }
+
   RenderOptions options;
   OsMesaContext context;
   TextRenderer text;

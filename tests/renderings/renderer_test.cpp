@@ -225,6 +225,23 @@ TEST(Renderer, IsDeterministic) {
   EXPECT_EQ(first, other.render(frame, field, trail));
 }
 
+TEST(Renderer, RenderersInOneThreadKeepTheirOwnGlyphs) {
+  // Each renderer owns a context; destroying one while another is current must not delete the
+  // other's glyph atlas (both contexts number their first texture 1).
+  const FieldGeometry field = FieldGeometry::division_b();
+  const TraceFrame frame = testing::pixel_probe_frame();
+  RenderOptions options;
+  options.size = {320, 240};
+  Renderer a(options);
+  const Image before = a.render(frame, field);
+  {
+    Renderer b(options);
+    b.render(frame, field);
+    a.render(frame, field);  // a's context is current when b goes
+  }
+  EXPECT_EQ(a.render(frame, field), before);
+}
+
 TEST(Renderer, LeavesItsInputsAlone) {
   const FieldGeometry field = FieldGeometry::division_a();
   const TraceFrame frame = sample_frame_11v11();
