@@ -34,6 +34,7 @@ struct MatchOptions {
   std::string render;
   int render_every = 1;
   std::string render_size = "1280x960";
+  std::string ball_placement = "automatic";
   bool json = false;
 };
 
@@ -82,6 +83,7 @@ int run_match(const MatchOptions& o) {
   config.realism = *sim::realism_preset(o.realism);
   config.referee.teams[0].name = o.blue;
   config.referee.teams[1].name = o.yellow;
+  config.referee.automatic_ball_placement = o.ball_placement == "automatic";
 
   auto blue = scenarios::make_controller(o.blue, TeamColor::kBlue);
   auto yellow = scenarios::make_controller(o.yellow, TeamColor::kYellow);
@@ -144,6 +146,11 @@ void add_match_command(CLI::App& app, int& exit_code) {
   for (std::string_view name : sim::realism_preset_names()) realisms.emplace_back(name);
   sub->add_option("--realism", o->realism, "Vision realism preset")
       ->check(CLI::IsMember(realisms))
+      ->capture_default_str();
+  sub->add_option("--ball-placement", o->ball_placement,
+                  "Who places the ball for free kicks: the simulator, or the teams (as in a real "
+                  "match, falling back to the simulator when both fail)")
+      ->check(CLI::IsMember({"automatic", "teams"}))
       ->capture_default_str();
   sub->add_option("--trace", o->trace, "Write a JSON Lines trace of the ground truth to FILE");
   sub->add_option("--log", o->log, "Write an SSL log file (vision and referee) to FILE");

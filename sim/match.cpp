@@ -236,6 +236,8 @@ bool Match::tick() {
   apply_commands(TeamColor::kYellow, yellow_command_);
 
   update_summary();
+  const bool new_command = last_command_counter_ != referee_.message().command_counter();
+  last_command_counter_ = referee_.message().command_counter();
   const MatchTick tick{t,
                        simulator_,
                        tick_events_,
@@ -244,7 +246,8 @@ bool Match::tick() {
                        delivered_,
                        blue_command_,
                        yellow_command_,
-                       command_errors_};
+                       command_errors_,
+                       new_command};
   for (MatchObserver* observer : observers_) observer->on_tick(tick);
 
   if (finished() && !ended_) {

@@ -46,6 +46,7 @@ struct MatchTick {
   const TeamCommand& blue;                       // what each controller asked, with annotations
   const TeamCommand& yellow;
   std::span<const std::string> command_errors;   // commands the simulator rejected this tick
+  bool new_referee_command = false;              // the referee's command changed at this tick
 
   const TeamCommand& command(TeamColor team) const {
     return team == TeamColor::kBlue ? blue : yellow;
@@ -123,6 +124,7 @@ class Match {
   MatchSummary summary_;
   bool ended_ = false;
   bool blue_on_positive_half_ = false;
+  std::optional<std::uint32_t> last_command_counter_;
   std::vector<RobotId> sent_off_;  // robots taken off for cards, in the order they left
 };
 

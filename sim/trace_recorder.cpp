@@ -82,6 +82,10 @@ void make_trace_frame(const MatchTick& tick, TraceFrame& frame) {
         static_cast<double>(referee.stage_time_left()) * kSecondsPerMicrosecond;
   }
   frame.events.clear();
+  if (tick.new_referee_command) {
+    frame.events.push_back({"command", tick.time, std::nullopt, std::nullopt, std::nullopt,
+                            frame.referee.command});
+  }
   for (const SimEvent& e : tick.sim_events) frame.events.push_back(sim_event_line(e));
   for (const GameEvent& e : tick.game_events) {
     TraceEvent line;

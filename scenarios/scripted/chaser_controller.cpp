@@ -54,6 +54,108 @@ Eigen::Vector2d ChaserController::waiting_spot(const Eigen::Vector2d& ball,
   return ball + params_.stop_distance * (Eigen::Vector2d(0.0, 0.0) - ball).normalized();
 }
 
+Eigen::Vector2d ChaserController::clear_of_placement(const SeenRobot& robot,
+                                                    Eigen::Vector2d target) const {
+  const auto& designated = world_.referee().designated_position();
+  if (!designated || !world_.ball()) return target;
+  // Stand off the line from the ball to the placement target (rules: 0.5 m), on the robot's side.
+  const Segment line{world_.ball()->position, *designated};
+  const double clearance = params_.stop_distance;
+  for (const Eigen::Vector2d& p : {target, robot.position}) {
+    const Eigen::Vector2d closest = line.closest_point(p);
+    const Eigen::Vector2d away = p - closest;
+    if (away.norm() >= clearance) {
+      if (&p == &target) return target;
+      continue;
+    }
+    const Eigen::Vector2d normal =
+        away.norm() > 1e-6 ? Eigen::Vector2d(away.normalized()) : perpendicular(line.direction());
+    return closest + normal * clearance;
+  }
+  return target;
+}
+
+RobotCommand ChaserController::place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                                          const Eigen::Vector2d& target) const {
+  MotionLimits gentle = params_.motion;
+  gentle.max_speed = params_.placement_speed;
+  gentle.braking = params_.placement_braking;
+  RobotCommand c;
+  c.id = robot.id.id;
+  const Eigen::Vector2d to_target = target - ball;
+  if (to_target.norm() < params_.placement_done_distance) {
+    // Placed: let go and step back, as the rules want the placer clear of the ball.
+    const Eigen::Vector2d from_ball = (robot.position - ball).normalized();
+    c.move = move_to(robot, ball + from_ball * (kBallOnFront + params_.placement_clearance),
+                     angle_of(-from_ball), gentle);
+    return c;
+  }
+  // Push the ball ahead on the dribbler: the front pushes, so the grip is needed only to stop.
+  const Eigen::Vector2d direction = to_target.normalized();
+  const double heading = angle_of(direction);
+  const Eigen::Vector2d from_ball = robot.position - ball;
+  const double behind = -from_ball.dot(direction);
+  const double lateral = std::abs(cross(direction, from_ball));
+  const bool lined_up = behind > 0.0 && behind < kBallOnFront + params_.placement_grab_tolerance &&
+                        lateral < params_.lateral_tolerance &&
+                        std::abs(normalize_angle(heading - robot.orientation)) <
+                            params_.alignment_tolerance;
+  c.dribbler_speed = params_.placement_dribbler_rpm;
+  const Eigen::Vector2d behind_ball = ball - direction * (kBallOnFront + params_.approach_distance);
+  const FieldGeometry& field = world_.field();
+  const bool room_behind =
+      std::abs(behind_ball.x()) < field.carpet_half_length() - field.max_robot_radius &&
+      std::abs(behind_ball.y()) < field.carpet_half_width() - field.max_robot_radius;
+  if (!room_behind) return pull_ball(robot, ball, target);
+  if (lined_up) {
+    c.move = move_to(robot, target - direction * kBallOnFront, heading, gentle);
+    return c;
+  }
+  // Get behind the ball, round it if on the wrong side, then close in slowly.
+  c.move = kick_ball_towards(robot, ball, target).move;
+  MotionLimits approach = gentle;
+  if ((robot.position - ball).norm() > 2.0 * kBallOnFront) approach = params_.motion;
+  if (behind > 0.0 && lateral < params_.lateral_tolerance) {
+    c.move = move_to(robot, ball - direction * kBallOnFront, heading, gentle);
+  } else if (behind > kBallOnFront) {
+    c.move = move_to(robot, behind_ball, heading, approach);
+  }
+  return c;
+}
+
+RobotCommand ChaserController::pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                                         const Eigen::Vector2d& target) const {
+  // No room behind the ball (against a wall): grab it facing it and back away with it, speeding
+  // up no harder than the dribbler's grip allows.
+  MotionLimits gentle = params_.motion;
+  gentle.max_speed = params_.placement_speed;
+  gentle.braking = params_.placement_braking;
+  RobotCommand c;
+  c.id = robot.id.id;
+  c.dribbler_speed = params_.placement_dribbler_rpm;
+  const Eigen::Vector2d to_ball = ball - robot.position;
+  const double heading_to_ball = angle_of(to_ball);
+  const bool on_front = to_ball.norm() < kBallOnFront + params_.placement_grab_tolerance &&
+                        std::abs(normalize_angle(heading_to_ball - robot.orientation)) <
+                            params_.alignment_tolerance * 2.0;
+  if (!on_front) {
+    c.move = move_to(robot, ball - to_ball.normalized() * kBallOnFront, heading_to_ball, gentle);
+    return c;
+  }
+  const Eigen::Vector2d heading = unit_vector(robot.orientation);
+  GlobalVelocity v = move_to(robot, target - heading * kBallOnFront, robot.orientation, gentle);
+  // The onboard controller would reach the new velocity at its full acceleration: ask for no more
+  // than one tick of the placement acceleration above the present speed.
+  const double allowed = robot.velocity.norm() + params_.placement_braking * params_.tick_interval;
+  const double wanted = std::hypot(v.x, v.y);
+  if (wanted > allowed && wanted > 0.0) {
+    v.x *= allowed / wanted;
+    v.y *= allowed / wanted;
+  }
+  c.move = v;
+  return c;
+}
+
 RobotCommand ChaserController::hold_position(const SeenRobot& robot, Eigen::Vector2d target,
                                              double speed) const {
   MotionLimits limits = params_.motion;
@@ -183,6 +285,18 @@ void ChaserController::tick(const Observation& observation, TeamCommand& command
         command.robots.push_back(hold_position(robot, spot, params_.motion.max_speed));
         break;
       }
+      case GameSituation::kOurPlacement:
+        if (taker && world_.referee().designated_position()) {
+          command.robots.push_back(place_ball(robot, ball, *world_.referee().designated_position()));
+        } else {
+          command.robots.push_back(
+              hold_position(robot, clear_of_placement(robot, waiting), params_.stop_speed));
+        }
+        break;
+      case GameSituation::kTheirPlacement:
+        command.robots.push_back(
+            hold_position(robot, clear_of_placement(robot, waiting), params_.stop_speed));
+        break;
       case GameSituation::kOurPenaltyPrepare:
       case GameSituation::kTheirPenaltyPrepare:
       case GameSituation::kTheirPenalty: {
