@@ -35,6 +35,7 @@ struct MatchOptions {
   int render_every = 1;
   std::string render_size = "1280x960";
   std::string ball_placement = "automatic";
+  std::vector<std::string> realism_overrides;  // NAME=VALUE
   bool json = false;
 };
 
@@ -81,6 +82,11 @@ int run_match(const MatchOptions& o) {
   config.seed = o.seed;
   config.referee.half_duration = o.half;
   config.realism = *sim::realism_preset(o.realism);
+  for (const std::string& setting : o.realism_overrides) {
+    if (auto problem = sim::apply_realism_override(config.realism, setting)) {
+      throw CLI::ValidationError("--realism-set", *problem);
+    }
+  }
   config.referee.teams[0].name = o.blue;
   config.referee.teams[1].name = o.yellow;
   config.referee.automatic_ball_placement = o.ball_placement == "automatic";
@@ -147,6 +153,12 @@ void add_match_command(CLI::App& app, int& exit_code) {
   sub->add_option("--realism", o->realism, "Vision realism preset")
       ->check(CLI::IsMember(realisms))
       ->capture_default_str();
+  std::string fields;
+  for (const sim::RealismField& f : sim::realism_fields()) {
+    fields += (fields.empty() ? "" : ", ") + std::string(f.name);
+  }
+  sub->add_option("--realism-set", o->realism_overrides,
+                  "Override one realism field, NAME=VALUE (repeatable); fields: " + fields);
   sub->add_option("--ball-placement", o->ball_placement,
                   "Who places the ball for free kicks: the simulator, or the teams (as in a real "
                   "match, falling back to the simulator when both fail)")
