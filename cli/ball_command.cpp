@@ -98,15 +98,19 @@ void add_ball_command(CLI::App& app, int& exit_code) {
       "ball", "Kick a free ball on an empty field; print its states as JSON Lines every 10 ms");
   sub->add_option("--speed", options->speed, "Kick speed [m/s] (3D)")
       ->required()
+      ->check(finite_number())
       ->check(CLI::Range(0.0, kMaxSpeed));
   sub->add_option("--angle", options->angle, "Kick angle above the ground [degree]: 0 straight, 45 chip")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 89.0))
       ->capture_default_str();
   sub->add_option("--direction", options->direction, "Kick direction in the field frame [degree]")
+      ->check(finite_number())
       ->check(CLI::Range(-360.0, 360.0))
       ->capture_default_str();
   sub->add_option("--from", options->from, "Kick point X,Y [m]")->capture_default_str();
   sub->add_option("--duration", options->duration, "Longest simulated time to print [s]")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
   sub->add_option("--division", options->division, "Field: A or B")

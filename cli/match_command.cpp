@@ -11,6 +11,7 @@
 
 #include "cli/command.h"
 #include "cli/match_rendering.h"
+#include "cli/parse_util.h"
 #include "scenarios/scripted/controller_registry.h"
 #include "sim/log_recorder.h"
 #include "sim/match.h"
@@ -133,12 +134,15 @@ void add_match_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(controllers))
       ->capture_default_str();
   sub->add_option("--duration", o->duration, "Simulated time to play [s]")
+      ->check(finite_number())
       ->check(CLI::Range(0.001, 36000.0))
       ->capture_default_str();
   sub->add_option("--half", o->half, "Length of a half [s]")
+      ->check(finite_number())
       ->check(CLI::Range(1.0, 3600.0))
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed of every random choice (vision noise)")
+      ->check(unsigned_integer())
       ->capture_default_str();
   std::vector<std::string> realisms;
   for (std::string_view name : sim::realism_preset_names()) realisms.emplace_back(name);

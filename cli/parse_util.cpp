@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <system_error>
 
 namespace susano::cli {
@@ -22,6 +23,30 @@ bool parse_int(std::string_view text, int& value) {
 }
 
 }  // namespace
+
+const CLI::Validator& finite_number() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        if (CLI::detail::lexical_cast(text, value) && std::isfinite(value)) return {};
+        return "expected a finite number, got '" + text + "'";
+      },
+      "", "FINITE");
+  return validator;
+}
+
+const CLI::Validator& unsigned_integer() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+        if (!text.empty() && ec == std::errc() && ptr == end) return {};
+        return "expected an integer from 0 to 18446744073709551615, got '" + text + "'";
+      },
+      "", "UNSIGNED");
+  return validator;
+}
 
 Eigen::Vector2d parse_point(const std::string& text, const std::string& flag) {
   const auto comma = text.find(',');

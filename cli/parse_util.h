@@ -8,6 +8,14 @@
 
 namespace susano::cli {
 
+/// Rejects NaN and infinities. Put it before CLI::Range on floating-point options: every
+/// comparison with NaN is false, so CLI::Range alone lets "nan" through.
+const CLI::Validator& finite_number();
+
+/// Accepts decimal integers from 0 to 2^64 - 1 only. CLI11 alone converts "-1" for an unsigned
+/// option to 2^64 - 1 without a word.
+const CLI::Validator& unsigned_integer();
+
 /// Parses "X,Y" (metres) into a point; throws CLI::ValidationError naming `flag` otherwise.
 Eigen::Vector2d parse_point(const std::string& text, const std::string& flag);
 
