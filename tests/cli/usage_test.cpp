@@ -1,5 +1,6 @@
 // Tests of the `susano` command line as a whole: version, help, and usage errors (exit code 2
 // with a message that names what was wrong).
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,12 @@ struct UsageErrorCase {
   std::vector<std::string> message_parts;  // each must appear in stderr
 };
 
+// gtest prints a failing case's parameter: show the command line, not its bytes.
+void PrintTo(const UsageErrorCase& c, std::ostream* os) {
+  *os << "susano";
+  for (const std::string& arg : c.args) *os << " " << arg;
+}
+
 class UsageError : public ::testing::TestWithParam<UsageErrorCase> {};
 
 TEST_P(UsageError, ExitsTwoNamingTheProblem) {
@@ -91,6 +98,11 @@ std::vector<UsageErrorCase> usage_errors() {
       {"DivisionC", {"ball", "--speed", "2", "--division", "C"}, {"--division", "C"}},
       {"ModelUnknown", {"ball", "--speed", "2", "--model", "foo"}, {"--model", "foo"}},
       {"DurationNegative", {"ball", "--speed", "2", "--duration", "-3"}, {"--duration"}},
+      // NaN compares false with every bound, so a plain range check lets it through.
+      {"SpeedNan", {"ball", "--speed", "nan"}, {"--speed", "nan"}},
+      {"AngleNan", {"ball", "--speed", "2", "--angle", "nan"}, {"--angle", "nan"}},
+      {"DirectionNan", {"ball", "--speed", "2", "--direction", "nan"}, {"--direction", "nan"}},
+      {"DurationNan", {"ball", "--speed", "2", "--duration", "nan"}, {"--duration", "nan"}},
       {"FromBeyondGoalLineWall",
        {"ball", "--speed", "2", "--from", point_arg(a.carpet_half_length() + kOutsideMargin, 0)},
        {"--from", "field walls"}},
