@@ -3,6 +3,7 @@
 // filtering beyond averaging); the AI has its own tracker.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -57,7 +58,16 @@ class ObservedWorld {
   void merge_robots(const std::vector<const SSL_DetectionFrame*>& frames, bool blue,
                     std::vector<SeenRobot>& robots, double dt);
 
+  struct RobotSum {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Vector2d heading = Eigen::Vector2d::Zero();
+    int count = 0;
+  };
+
   TeamColor own_color_;
+  std::vector<const SSL_DetectionFrame*> frames_;    // this tick's latest frame per camera
+  std::array<RobotSum, kMaxRobotId + 1> sums_{};      // per pattern id, reused every tick
+  std::vector<SeenRobot> merged_;                     // scratch, swapped with own_ / opponents_
   double time_ = 0.0;
   FieldGeometry field_ = FieldGeometry::division_b();
   bool field_from_packet_ = false;
@@ -68,6 +78,13 @@ class ObservedWorld {
   GameSituation situation_ = GameSituation::kHalt;
   std::uint32_t command_counter_ = 0;
   std::optional<Eigen::Vector2d> ball_at_command_;  // where the ball was when the command came
+  std::optional<double> command_time_;              // [s] when the command came
+
+  /// Time [s] to take a kickoff or free kick before the ball is in play anyway (rules 5.4).
+  double kick_timeout() const {
+    constexpr double kDivisionA = 5.0, kDivisionB = 10.0;  // [s]
+    return field_.division == Division::kA ? kDivisionA : kDivisionB;
+  }
 };
 
 }  // namespace susano::scenarios
