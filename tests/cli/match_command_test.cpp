@@ -214,6 +214,8 @@ TEST_P(MatchError, ExitsWithAMessage) {
 // Directories that do not exist, so that the files cannot be created (even as root).
 const std::string kUnwritableTrace = "/nonexistent/dir/x.jsonl";
 const std::string kUnwritableLog = "/nonexistent/dir/x.log";
+// A directory below a character device cannot be created by anyone.
+const std::string kUncreatableRenderDir = "/dev/null/frames";
 
 const MatchErrorCase kMatchErrors[] = {
     {"DivisionC", {"--division", "C"}, kExitUsage, {"--division", "C"}},
@@ -231,6 +233,14 @@ const MatchErrorCase kMatchErrors[] = {
      kExitFailure,
      {kUnwritableTrace}},
     {"UnwritableLog", {"--duration", "1", "--log", kUnwritableLog}, kExitFailure, {kUnwritableLog}},
+    {"BadRenderSize",
+     {"--duration", "1", "--render", kUncreatableRenderDir, "--render-size", "10x10"},
+     kExitUsage,
+     {"--render-size", "10x10"}},
+    {"UncreatableRenderDirectory",
+     {"--duration", "1", "--render", kUncreatableRenderDir},
+     kExitFailure,
+     {kUncreatableRenderDir}},
 };
 
 INSTANTIATE_TEST_SUITE_P(MatchCommand, MatchError, ::testing::ValuesIn(kMatchErrors),
