@@ -103,6 +103,14 @@ TEST(MatchCommand, SummaryEchoesSeedAndDivision) {
   EXPECT_EQ(summary->value("division", ""), "A");
 }
 
+TEST(MatchCommand, AcceptsRealismOverridesAndTeamBallPlacement) {
+  const auto summary =
+      run_match_json({"--realism", "realistic", "--realism-set", "ball_noise=0.002",
+                      "--realism-set", "missing_ball=0.1", "--ball-placement", "teams"});
+  ASSERT_TRUE(summary);
+  EXPECT_TRUE(summary->contains("trace_hash"));
+}
+
 TEST(MatchCommand, TextSummaryWithoutJson) {
   const ProcessResult r = run_match({});
   EXPECT_EQ(r.exit_code, kExitOk) << r.describe();
@@ -228,6 +236,16 @@ const MatchErrorCase kMatchErrors[] = {
     {"NegativeSeed", {"--seed", "-1"}, kExitUsage, {"--seed", "-1"}},
     {"FractionalSeed", {"--seed", "1.5"}, kExitUsage, {"--seed"}},
     {"UnknownFlag", {"--bogus"}, kExitUsage, {"--bogus"}},
+    {"UnknownBallPlacement", {"--ball-placement", "nobody"}, kExitUsage, {"--ball-placement"}},
+    {"UnknownRealismField", {"--realism-set", "nope=1"}, kExitUsage, {"--realism-set", "nope"}},
+    {"RealismFieldNan",
+     {"--realism-set", "ball_noise=nan"},
+     kExitUsage,
+     {"--realism-set", "ball_noise", "nan"}},
+    {"RealismOverrideWithoutValue",
+     {"--realism-set", "ball_noise"},
+     kExitUsage,
+     {"--realism-set", "name=value"}},
     {"UnwritableTrace",
      {"--duration", "1", "--trace", kUnwritableTrace},
      kExitFailure,
