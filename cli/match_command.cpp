@@ -94,7 +94,14 @@ int run_match(const MatchOptions& o) {
 
   auto blue = scenarios::make_controller(o.blue, TeamColor::kBlue);
   auto yellow = scenarios::make_controller(o.yellow, TeamColor::kYellow);
-  sim::Match match(config, *blue, *yellow);
+  std::optional<sim::Match> built;
+  try {
+    built.emplace(config, *blue, *yellow);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "susano match: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  sim::Match& match = *built;
 
   std::optional<sim::TraceRecorder> trace;
   std::optional<sim::LogRecorder> log;

@@ -163,6 +163,9 @@ void Ball::after_step() {
       phase_start_speed_ = 0.0;
     } else if (phase_ == BallPhase::kStopped && speed > 0.0) {
       start_sliding(speed);  // pushed from rest
+    } else if (phase_ == BallPhase::kSliding &&
+               speed <= model_.params().straight.k_switch * phase_start_speed_) {
+      phase_ = BallPhase::kRolling;  // the switch happened during this step
     }
   }
   held_ = false;
