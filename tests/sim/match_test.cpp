@@ -52,6 +52,14 @@ TEST(Match, SameSeedSameMatchBitForBit) {
   std::printf("60 s match hash: 0x%016llx\n", static_cast<unsigned long long>(first.trace_hash));
 }
 
+TEST(Match, ChaserScoresAgainstIdle) {
+  // The whole chain: kickoff, vision with noise, a scripted attack, the referee's goal decision.
+  const MatchSummary s = play(short_match(120.0, 3, "realistic"), "chaser", "idle");
+  EXPECT_GE(s.blue_score, 1u);
+  EXPECT_EQ(s.yellow_score, 0u);
+  EXPECT_EQ(s.events.count("GOAL") ? s.events.at("GOAL") : 0, static_cast<int>(s.blue_score));
+}
+
 TEST(Match, OtherSeedOtherNoise) {
   const MatchSummary a = play(short_match(5.0, 1, "realistic"));
   const MatchSummary b = play(short_match(5.0, 2, "realistic"));
