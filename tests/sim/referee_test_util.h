@@ -11,6 +11,7 @@
 
 #include "sim/game_controller.h"
 #include "sim/simulator.h"
+#include "sim_test_util.h"
 
 namespace susano::sim::testing {
 
@@ -106,24 +107,11 @@ class SimHarness {
   void stop_commanding() { commands_.clear(); }
 
   void place_robot(RobotId id, double x, double y, double orientation) {
-    RobotTeleport t;
-    t.id = id;
-    t.x = x;
-    t.y = y;
-    t.orientation = orientation;
-    t.present = true;
-    ASSERT_FALSE(sim.teleport_robot(t).has_value());
+    testing::place_robot(sim, id, x, y, orientation);
   }
   void place_ball(double x, double y, double vx = 0.0, double vy = 0.0, double z = 0.0,
                   double vz = 0.0) {
-    BallTeleport t;
-    t.x = x;
-    t.y = y;
-    t.z = z;
-    t.vx = vx;
-    t.vy = vy;
-    t.vz = vz;
-    ASSERT_FALSE(sim.teleport_ball(t).has_value());
+    testing::place_ball(sim, x, y, vx, vy, z, vz);
   }
 
   Simulator sim;
