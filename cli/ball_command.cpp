@@ -22,10 +22,10 @@ constexpr double kDefaultDuration = 30.0;
 constexpr double kMaxSpeed = 20.0;
 
 struct BallOptions {
-  double speed = 0.0;       // [m/s] 3D kick speed
-  double angle = 0.0;       // [degree] above the ground
-  double direction = 0.0;   // [degree] in the field frame
-  std::string from = "0,0"; // [m]
+  double speed = 0.0;                  // [m/s] 3D kick speed
+  double angle = 0.0;                  // [degree] above the ground
+  double direction = 0.0;              // [degree] in the field frame
+  std::string from = "0,0";            // [m]
   double duration = kDefaultDuration;  // [s]
   std::string division = "A";
   std::string model = "erforce_field";
@@ -55,9 +55,8 @@ int run_ball(const BallOptions& options) {
   const Eigen::Vector2d from = parse_point(options.from, "--from");
   const FieldGeometry& g = config.geometry;
   if (std::abs(from.x()) > g.carpet_half_length() || std::abs(from.y()) > g.carpet_half_width()) {
-    throw CLI::ValidationError("--from", "the point " + options.from +
-                                             " is outside the Division " + options.division +
-                                             " field walls");
+    throw CLI::ValidationError("--from", "the point " + options.from + " is outside the Division " +
+                                             options.division + " field walls");
   }
 
   sim::Simulator simulator(config);
@@ -100,7 +99,8 @@ void add_ball_command(CLI::App& app, int& exit_code) {
       ->required()
       ->check(finite_number())
       ->check(CLI::Range(0.0, kMaxSpeed));
-  sub->add_option("--angle", options->angle, "Kick angle above the ground [degree]: 0 straight, 45 chip")
+  sub->add_option("--angle", options->angle,
+                  "Kick angle above the ground [degree]: 0 straight, 45 chip")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 89.0))
       ->capture_default_str();

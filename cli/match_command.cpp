@@ -26,8 +26,8 @@ struct MatchOptions {
   std::string division = "B";
   std::string blue = "chaser";
   std::string yellow = "chaser";
-  double duration = 60.0;          // [s]
-  double half = 300.0;             // [s]
+  double duration = 60.0;  // [s]
+  double half = 300.0;     // [s]
   std::uint64_t seed = 1;
   std::string realism = "none";
   std::string trace;

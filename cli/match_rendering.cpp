@@ -38,8 +38,7 @@ std::unique_ptr<sim::MatchObserver> make_match_renderer(const std::string& direc
   if (error) {
     throw std::runtime_error("cannot create the directory " + directory + ": " + error.message());
   }
-  return std::make_unique<MatchRenderer>(directory, render::ImageSize{width, height}, field,
-                                         every);
+  return std::make_unique<MatchRenderer>(directory, render::ImageSize{width, height}, field, every);
 }
 
 }  // namespace susano::cli

@@ -51,8 +51,7 @@ const CLI::Validator& unsigned_integer() {
 Eigen::Vector2d parse_point(const std::string& text, const std::string& flag) {
   const auto comma = text.find(',');
   double x = 0.0, y = 0.0;
-  if (comma == std::string::npos ||
-      !parse_double(std::string_view(text).substr(0, comma), x) ||
+  if (comma == std::string::npos || !parse_double(std::string_view(text).substr(0, comma), x) ||
       !parse_double(std::string_view(text).substr(comma + 1), y)) {
     throw CLI::ValidationError(flag, "expected X,Y in metres (e.g. -1.5,0.25), got '" + text + "'");
   }
@@ -67,7 +66,8 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& flag)
       !parse_int(std::string_view(text).substr(x + 1), h) || w < 16 || h < 16 || w > kMaxPixels ||
       h > kMaxPixels) {
     throw CLI::ValidationError(
-        flag, "expected WIDTHxHEIGHT in pixels between 16 and 8192 (e.g. 1280x960), got '" + text + "'");
+        flag,
+        "expected WIDTHxHEIGHT in pixels between 16 and 8192 (e.g. 1280x960), got '" + text + "'");
   }
   return {w, h};
 }

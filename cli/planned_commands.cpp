@@ -23,7 +23,8 @@ void add_scenario_command(CLI::App& app, int& exit_code) {
   add_planned(app, exit_code, "scenario", "Run scenario files and judge their expectations");
 }
 void add_bench_command(CLI::App& app, int& exit_code) {
-  add_planned(app, exit_code, "bench", "Play many seeded matches of the AI against scripted opponents");
+  add_planned(app, exit_code, "bench",
+              "Play many seeded matches of the AI against scripted opponents");
 }
 void add_serve_command(CLI::App& app, int& exit_code) {
   add_planned(app, exit_code, "serve", "Serve the simulator over the SSL simulation protocol");

@@ -13,7 +13,7 @@
 namespace susano {
 
 struct Observation {
-  double time = 0.0;                        // [s] simulated time of this tick
+  double time = 0.0;  // [s] simulated time of this tick
   TeamColor own_color = TeamColor::kBlue;
   /// True when this team's goal is at positive x (from the referee's blue_team_on_positive_half).
   bool own_goal_on_positive_x = false;

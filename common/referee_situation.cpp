@@ -23,22 +23,38 @@ bool is_preparation(Referee_Command command) {
 
 std::string_view to_string(GameSituation situation) {
   switch (situation) {
-    case GameSituation::kHalt: return "halt";
-    case GameSituation::kStop: return "stop";
-    case GameSituation::kRunning: return "running";
-    case GameSituation::kOurKickoffPrepare: return "our_kickoff_prepare";
-    case GameSituation::kTheirKickoffPrepare: return "their_kickoff_prepare";
-    case GameSituation::kOurKickoff: return "our_kickoff";
-    case GameSituation::kTheirKickoff: return "their_kickoff";
-    case GameSituation::kOurFreeKick: return "our_free_kick";
-    case GameSituation::kTheirFreeKick: return "their_free_kick";
-    case GameSituation::kOurPenaltyPrepare: return "our_penalty_prepare";
-    case GameSituation::kTheirPenaltyPrepare: return "their_penalty_prepare";
-    case GameSituation::kOurPenalty: return "our_penalty";
-    case GameSituation::kTheirPenalty: return "their_penalty";
-    case GameSituation::kOurPlacement: return "our_placement";
-    case GameSituation::kTheirPlacement: return "their_placement";
-    case GameSituation::kTimeout: return "timeout";
+    case GameSituation::kHalt:
+      return "halt";
+    case GameSituation::kStop:
+      return "stop";
+    case GameSituation::kRunning:
+      return "running";
+    case GameSituation::kOurKickoffPrepare:
+      return "our_kickoff_prepare";
+    case GameSituation::kTheirKickoffPrepare:
+      return "their_kickoff_prepare";
+    case GameSituation::kOurKickoff:
+      return "our_kickoff";
+    case GameSituation::kTheirKickoff:
+      return "their_kickoff";
+    case GameSituation::kOurFreeKick:
+      return "our_free_kick";
+    case GameSituation::kTheirFreeKick:
+      return "their_free_kick";
+    case GameSituation::kOurPenaltyPrepare:
+      return "our_penalty_prepare";
+    case GameSituation::kTheirPenaltyPrepare:
+      return "their_penalty_prepare";
+    case GameSituation::kOurPenalty:
+      return "our_penalty";
+    case GameSituation::kTheirPenalty:
+      return "their_penalty";
+    case GameSituation::kOurPlacement:
+      return "our_placement";
+    case GameSituation::kTheirPlacement:
+      return "their_placement";
+    case GameSituation::kTimeout:
+      return "timeout";
   }
   return "unknown";
 }
@@ -117,9 +133,9 @@ void RefereeSituationTracker::update(const Referee& referee) {
   const bool blue_positive = referee.blue_team_on_positive_half();
   own_goal_on_positive_x_ = team_ == TeamColor::kBlue ? blue_positive : !blue_positive;
   if (referee.has_designated_position()) {
-    designated_position_ = Eigen::Vector2d(referee.designated_position().x(),
-                                           referee.designated_position().y()) /
-                           kMillimetresPerMetre;
+    designated_position_ =
+        Eigen::Vector2d(referee.designated_position().x(), referee.designated_position().y()) /
+        kMillimetresPerMetre;
   } else {
     designated_position_.reset();
   }

@@ -19,16 +19,16 @@ enum class GameSituation {
   kRunning,            // normal play (after NORMAL_START of a free kick, or FORCE_START)
   kOurKickoffPrepare,  // PREPARE_KICKOFF for us: get in position, do not touch the ball yet
   kTheirKickoffPrepare,
-  kOurKickoff,         // NORMAL_START after our PREPARE_KICKOFF: take the kick
-  kTheirKickoff,       // NORMAL_START after theirs: stay back until the ball moved
-  kOurFreeKick,        // DIRECT_FREE for us: take the kick
-  kTheirFreeKick,      // keep 0.5 m from the ball
+  kOurKickoff,     // NORMAL_START after our PREPARE_KICKOFF: take the kick
+  kTheirKickoff,   // NORMAL_START after theirs: stay back until the ball moved
+  kOurFreeKick,    // DIRECT_FREE for us: take the kick
+  kTheirFreeKick,  // keep 0.5 m from the ball
   kOurPenaltyPrepare,
   kTheirPenaltyPrepare,
-  kOurPenalty,         // NORMAL_START after our PREPARE_PENALTY
+  kOurPenalty,  // NORMAL_START after our PREPARE_PENALTY
   kTheirPenalty,
-  kOurPlacement,       // BALL_PLACEMENT for us: bring the ball to the designated position
-  kTheirPlacement,     // keep away from the ball and its path
+  kOurPlacement,    // BALL_PLACEMENT for us: bring the ball to the designated position
+  kTheirPlacement,  // keep away from the ball and its path
   kTimeout,
 };
 

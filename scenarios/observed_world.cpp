@@ -115,8 +115,8 @@ void ObservedWorld::update_situation(const Observation& observation) {
     ball_at_command_.reset();
   }
   if (!ball_at_command_ && ball_) ball_at_command_ = ball_->position;
-  const bool moved = ball_ && ball_at_command_ &&
-                     (ball_->position - *ball_at_command_).norm() > kInPlayDistance;
+  const bool moved =
+      ball_ && ball_at_command_ && (ball_->position - *ball_at_command_).norm() > kInPlayDistance;
   // A kick not taken in time puts the ball in play too (rules 5.4: 5 s in A, 10 s in B).
   const bool late = observation.time - *command_time_ > kick_timeout();
   if (becomes_running_when_kicked(situation_) && (moved || late)) {

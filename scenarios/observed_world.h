@@ -25,7 +25,7 @@ struct SeenBall {
 struct SeenRobot {
   RobotId id;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m]
-  double orientation = 0.0;                             // [rad]
+  double orientation = 0.0;                            // [rad]
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
 };
 
@@ -65,9 +65,9 @@ class ObservedWorld {
   };
 
   TeamColor own_color_;
-  std::vector<const SSL_DetectionFrame*> frames_;    // this tick's latest frame per camera
-  std::array<RobotSum, kMaxRobotId + 1> sums_{};      // per pattern id, reused every tick
-  std::vector<SeenRobot> merged_;                     // scratch, swapped with own_ / opponents_
+  std::vector<const SSL_DetectionFrame*> frames_;  // this tick's latest frame per camera
+  std::array<RobotSum, kMaxRobotId + 1> sums_{};   // per pattern id, reused every tick
+  std::vector<SeenRobot> merged_;                  // scratch, swapped with own_ / opponents_
   double time_ = 0.0;
   FieldGeometry field_ = FieldGeometry::division_b();
   bool field_from_packet_ = false;

@@ -44,10 +44,16 @@ Ball::Ball(b2World& world, const SimConfig& config)
   body_->CreateFixture(&fixture);
 }
 
-Eigen::Vector2d Ball::position() const { return from_b2(body_->GetPosition()); }
-Eigen::Vector2d Ball::velocity() const { return from_b2(body_->GetLinearVelocity()); }
+Eigen::Vector2d Ball::position() const {
+  return from_b2(body_->GetPosition());
+}
+Eigen::Vector2d Ball::velocity() const {
+  return from_b2(body_->GetLinearVelocity());
+}
 
-BallState Ball::state() const { return {position(), velocity(), z_, vz_, phase_}; }
+BallState Ball::state() const {
+  return {position(), velocity(), z_, vz_, phase_};
+}
 
 void Ball::start_sliding(double speed) {
   phase_start_speed_ = speed;
@@ -90,7 +96,9 @@ void Ball::kick(const Eigen::Vector2d& v_xy, double vz) {
   }
 }
 
-void Ball::add_force(const Eigen::Vector2d& force) { pending_force_ += force; }
+void Ball::add_force(const Eigen::Vector2d& force) {
+  pending_force_ += force;
+}
 
 void Ball::before_step(double dt) {
   const Eigen::Vector2d v = velocity();

@@ -61,11 +61,11 @@ class Ball {
   double z_ = 0.0;
   double vz_ = 0.0;
   BallPhase phase_ = BallPhase::kStopped;
-  double phase_start_speed_ = 0.0;  // [m/s] the speed at which the current phase began
+  double phase_start_speed_ = 0.0;               // [m/s] the speed at which the current phase began
   BallPhase phase_start_ = BallPhase::kSliding;  // kSliding after impacts, kRolling after hops
-  int hops_ = 0;                    // touchdowns since the last chip
+  int hops_ = 0;                                 // touchdowns since the last chip
   bool held_ = false;
-  Eigen::Vector2d pending_force_ = Eigen::Vector2d::Zero();    // [N] this step
+  Eigen::Vector2d pending_force_ = Eigen::Vector2d::Zero();      // [N] this step
   Eigen::Vector2d expected_velocity_ = Eigen::Vector2d::Zero();  // [m/s] without any contact
 };
 

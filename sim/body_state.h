@@ -19,9 +19,9 @@ struct BallState {
 struct RobotState {
   RobotId id;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m]
-  double orientation = 0.0;                             // [rad] heading, counter-clockwise from +x
+  double orientation = 0.0;                            // [rad] heading, counter-clockwise from +x
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s] field frame
-  double angular_velocity = 0.0;                        // [rad/s]
+  double angular_velocity = 0.0;                       // [rad/s]
   /// The ball touches the flat front within the dribbler width (RobotFeedback field 2).
   bool dribbler_ball_contact = false;
   /// The ball touches any part of the robot.

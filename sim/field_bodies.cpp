@@ -21,7 +21,7 @@ void add_box(b2Body* body, double x0, double y0, double x1, double y1, FixtureKi
   shape.SetAsBox(to_b2(hx), to_b2(hy), b2Vec2(to_b2(x0 + hx), to_b2(y0 + hy)), 0.0f);
   b2FixtureDef def;
   def.shape = &shape;
-  def.friction = 0.0f;     // per-pair values are set by the contact router
+  def.friction = 0.0f;  // per-pair values are set by the contact router
   def.restitution = 0.0f;
   def.filter.categoryBits = category::kStatic;
   def.filter.maskBits = category::kBall | category::kRobotBody;

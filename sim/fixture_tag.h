@@ -24,7 +24,7 @@ namespace category {
 inline constexpr std::uint16_t kBall = 1u << 0;
 inline constexpr std::uint16_t kRobotBallShape = 1u << 1;  // hull and front
 inline constexpr std::uint16_t kRobotBody = 1u << 2;
-inline constexpr std::uint16_t kStatic = 1u << 3;          // walls and goals
+inline constexpr std::uint16_t kStatic = 1u << 3;  // walls and goals
 }  // namespace category
 
 /// The tag stored in a fixture's user data: its kind and, for robots, the robot's index in the

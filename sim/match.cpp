@@ -56,8 +56,8 @@ Match::Match(MatchConfig config, Controller& blue, Controller& yellow)
         return config;
       }()),
       simulator_(config_.sim),
-      vision_(default_cameras(config_.sim.geometry, config_.sim.geometry.division),
-              config_.realism, config_.sim.geometry, config_.sim.ball_model, config_.seed,
+      vision_(default_cameras(config_.sim.geometry, config_.sim.geometry.division), config_.realism,
+              config_.sim.geometry, config_.sim.ball_model, config_.seed,
               VisionOptions{config_.sim.robot_specs}),
       referee_(config_.referee),
       blue_(blue),
@@ -74,8 +74,8 @@ void Match::handle_robots() {
   // Sides switched at half time: carry every robot to the mirrored spot on the other half.
   if (message.blue_team_on_positive_half() != blue_on_positive_half_) {
     blue_on_positive_half_ = message.blue_team_on_positive_half();
-    for (const RobotState& r : std::vector<RobotState>(simulator_.robots().begin(),
-                                                       simulator_.robots().end())) {
+    for (const RobotState& r :
+         std::vector<RobotState>(simulator_.robots().begin(), simulator_.robots().end())) {
       RobotTeleport t;
       t.id = r.id;
       t.x = -r.position.x();
@@ -86,8 +86,8 @@ void Match::handle_robots() {
   }
 
   // Cards: take robots off while a team has more than it may, bring them back in a stoppage.
-  const bool stoppage = message.command() == Referee_Command_STOP ||
-                        message.command() == Referee_Command_HALT;
+  const bool stoppage =
+      message.command() == Referee_Command_STOP || message.command() == Referee_Command_HALT;
   for (TeamColor team : kTeamColors) {
     const Referee_TeamInfo& info = team == TeamColor::kBlue ? message.blue() : message.yellow();
     if (!info.has_max_allowed_bots()) continue;
@@ -128,8 +128,7 @@ void Match::handle_robots() {
 
 void Match::place_robots_for_kickoff() {
   const FieldGeometry& g = config_.sim.geometry;
-  const int count =
-      config_.robots_per_team < 0 ? g.max_robots_per_team : config_.robots_per_team;
+  const int count = config_.robots_per_team < 0 ? g.max_robots_per_team : config_.robots_per_team;
   for (TeamColor team : kTeamColors) {
     const bool blue = team == TeamColor::kBlue;
     const int side = (blue == config_.referee.blue_on_positive_half) ? 1 : -1;
@@ -238,16 +237,9 @@ bool Match::tick() {
   update_summary();
   const bool new_command = last_command_counter_ != referee_.message().command_counter();
   last_command_counter_ = referee_.message().command_counter();
-  const MatchTick tick{t,
-                       simulator_,
-                       tick_events_,
-                       referee_.message(),
-                       referee_.new_game_events(),
-                       delivered_,
-                       blue_command_,
-                       yellow_command_,
-                       command_errors_,
-                       new_command};
+  const MatchTick tick{
+      t,          simulator_,    tick_events_,    referee_.message(), referee_.new_game_events(),
+      delivered_, blue_command_, yellow_command_, command_errors_,    new_command};
   for (MatchObserver* observer : observers_) observer->on_tick(tick);
 
   if (finished() && !ended_) {

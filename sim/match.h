@@ -37,16 +37,16 @@ struct MatchConfig {
 
 /// Everything an observer sees at one tick. References are valid during the call only.
 struct MatchTick {
-  double time = 0.0;                             // [s] simulated
-  const Simulator& simulator;                    // ground truth: ball(), robots()
-  std::span<const SimEvent> sim_events;          // touches, kicks, collisions since the last tick
-  const Referee& referee;                        // the referee message of this tick
-  std::span<const GameEvent> game_events;        // new game events since the last tick
-  std::span<const SSL_WrapperPacket> vision;     // packets delivered to the teams this tick
-  const TeamCommand& blue;                       // what each controller asked, with annotations
+  double time = 0.0;                          // [s] simulated
+  const Simulator& simulator;                 // ground truth: ball(), robots()
+  std::span<const SimEvent> sim_events;       // touches, kicks, collisions since the last tick
+  const Referee& referee;                     // the referee message of this tick
+  std::span<const GameEvent> game_events;     // new game events since the last tick
+  std::span<const SSL_WrapperPacket> vision;  // packets delivered to the teams this tick
+  const TeamCommand& blue;                    // what each controller asked, with annotations
   const TeamCommand& yellow;
-  std::span<const std::string> command_errors;   // commands the simulator rejected this tick
-  bool new_referee_command = false;              // the referee's command changed at this tick
+  std::span<const std::string> command_errors;  // commands the simulator rejected this tick
+  bool new_referee_command = false;             // the referee's command changed at this tick
 
   const TeamCommand& command(TeamColor team) const {
     return team == TeamColor::kBlue ? blue : yellow;

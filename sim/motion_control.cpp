@@ -40,8 +40,7 @@ Eigen::Vector2d limited_linear_acceleration(const Eigen::Vector2d& velocity,
 
 double limited_angular_acceleration(double omega, double target_omega, const RobotLimits& limits,
                                     double dt) {
-  const double goal =
-      std::clamp(target_omega, -limits.vel_angular_max, limits.vel_angular_max);
+  const double goal = std::clamp(target_omega, -limits.vel_angular_max, limits.vel_angular_max);
   const double wanted = (goal - omega) / dt;
   // Slowing the current rotation down uses the brake limit.
   const bool braking = omega * wanted < 0.0;

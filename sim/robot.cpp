@@ -16,8 +16,12 @@ constexpr double kDegreesToRadians = std::numbers::pi / 180.0;
 
 Robot::Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body,
              std::uint32_t index)
-    : id_(id), specs_(specs), drive_(drive), wheels_(specs.wheel_angles, drive.wheel_distance),
-      body_(body), hull_index_(index) {}
+    : id_(id),
+      specs_(specs),
+      drive_(drive),
+      wheels_(specs.wheel_angles, drive.wheel_distance),
+      body_(body),
+      hull_index_(index) {}
 
 void Robot::set_present(bool present) {
   present_ = present;
@@ -31,8 +35,7 @@ void Robot::set_present(bool present) {
   }
 }
 
-void Robot::update_ball_hull(double ball_distance, double attach_distance,
-                             double detach_distance) {
+void Robot::update_ball_hull(double ball_distance, double attach_distance, double detach_distance) {
   if (!has_ball_hull() && present_ && ball_distance < attach_distance) {
     hull_ = add_ball_hull(body_, specs_, hull_index_);
   } else if (has_ball_hull() && (!present_ || ball_distance > detach_distance)) {
@@ -93,10 +96,18 @@ void Robot::apply_drive(double now, double dt) {
   body_->ApplyTorque(body_->GetInertia() * static_cast<float>(alpha), true);
 }
 
-Eigen::Vector2d Robot::position() const { return from_b2(body_->GetPosition()); }
-double Robot::orientation() const { return body_->GetAngle(); }
-Eigen::Vector2d Robot::velocity() const { return from_b2(body_->GetLinearVelocity()); }
-double Robot::angular_velocity() const { return body_->GetAngularVelocity(); }
+Eigen::Vector2d Robot::position() const {
+  return from_b2(body_->GetPosition());
+}
+double Robot::orientation() const {
+  return body_->GetAngle();
+}
+Eigen::Vector2d Robot::velocity() const {
+  return from_b2(body_->GetLinearVelocity());
+}
+double Robot::angular_velocity() const {
+  return body_->GetAngularVelocity();
+}
 Eigen::Vector2d Robot::heading() const {
   const double theta = orientation();
   return {std::cos(theta), std::sin(theta)};

@@ -20,8 +20,8 @@ namespace susano::sim {
 /// Where the ball is relative to one robot, worked out once per step.
 struct BallRelation {
   Eigen::Vector2d local = Eigen::Vector2d::Zero();  // ball centre in the robot frame [m]
-  double gap = 0.0;   // distance from the ball's surface to the hull [m] (negative: overlap)
-  bool touching = false;     // touches any part (gap within tolerance, ball low enough)
+  double gap = 0.0;       // distance from the ball's surface to the hull [m] (negative: overlap)
+  bool touching = false;  // touches any part (gap within tolerance, ball low enough)
   bool front_contact = false;  // touches the flat front within the dribbler width
   bool in_dribbler = false;    // close enough to the front for the dribbler to pull it in
 };
@@ -84,10 +84,10 @@ class Robot {
   MoveCommand move_ = NoMove{};
   double last_command_time_ = -1.0e9;  // [s] long ago: a new robot stands still
   bool kick_armed_ = false;
-  double kick_speed_ = 0.0;     // [m/s] as commanded
-  double kick_angle_ = 0.0;     // [rad]
-  double recharged_at_ = 0.0;   // [s]
-  double dribbler_speed_ = 0.0; // [rpm]
+  double kick_speed_ = 0.0;      // [m/s] as commanded
+  double kick_angle_ = 0.0;      // [rad]
+  double recharged_at_ = 0.0;    // [s]
+  double dribbler_speed_ = 0.0;  // [rpm]
   BallRelation ball_relation_;
 };
 

@@ -30,15 +30,16 @@ std::optional<std::string> fraction(const char* name, double value) {
 }
 
 std::optional<std::string> check_specs(const RobotSpecs& s) {
-  for (const auto& [name, value] :
-       {std::pair{"robot radius", s.radius}, {"robot height", s.height}, {"robot mass", s.mass},
-        {"center_to_dribbler", s.center_to_dribbler},
-        {"acc_speedup_absolute_max", s.limits.acc_speedup_absolute_max},
-        {"acc_speedup_angular_max", s.limits.acc_speedup_angular_max},
-        {"acc_brake_absolute_max", s.limits.acc_brake_absolute_max},
-        {"acc_brake_angular_max", s.limits.acc_brake_angular_max},
-        {"vel_absolute_max", s.limits.vel_absolute_max},
-        {"vel_angular_max", s.limits.vel_angular_max}}) {
+  for (const auto& [name, value] : {std::pair{"robot radius", s.radius},
+                                    {"robot height", s.height},
+                                    {"robot mass", s.mass},
+                                    {"center_to_dribbler", s.center_to_dribbler},
+                                    {"acc_speedup_absolute_max", s.limits.acc_speedup_absolute_max},
+                                    {"acc_speedup_angular_max", s.limits.acc_speedup_angular_max},
+                                    {"acc_brake_absolute_max", s.limits.acc_brake_absolute_max},
+                                    {"acc_brake_angular_max", s.limits.acc_brake_angular_max},
+                                    {"vel_absolute_max", s.limits.vel_absolute_max},
+                                    {"vel_angular_max", s.limits.vel_angular_max}}) {
     if (auto p = positive(name, value)) return p;
   }
   if (auto p = non_negative("max_linear_kick_speed", s.max_linear_kick_speed)) return p;
@@ -78,15 +79,17 @@ std::optional<std::string> SimConfig::validate() const {
   if (auto p = positive("command_timeout", drive.command_timeout)) return p;
   if (auto p = positive("wheel_distance", drive.wheel_distance)) return p;
   if (auto p = non_negative("kicker recharge_time", kicker.recharge_time)) return p;
-  for (const auto& [name, value] :
-       {std::pair{"field_length", geometry.field_length}, {"field_width", geometry.field_width},
-        {"goal_width", geometry.goal_width}, {"goal_depth", geometry.goal_depth},
-        {"goal_height", geometry.goal_height},
-        {"goal_wall_thickness", geometry.goal_wall_thickness}}) {
+  for (const auto& [name, value] : {std::pair{"field_length", geometry.field_length},
+                                    {"field_width", geometry.field_width},
+                                    {"goal_width", geometry.goal_width},
+                                    {"goal_depth", geometry.goal_depth},
+                                    {"goal_height", geometry.goal_height},
+                                    {"goal_wall_thickness", geometry.goal_wall_thickness}}) {
     if (auto p = positive(name, value)) return p;
   }
   if (auto p = non_negative("boundary_width", geometry.boundary_width)) return p;
-  if (auto p = non_negative("boundary_width_goal_line", geometry.boundary_width_goal_line)) return p;
+  if (auto p = non_negative("boundary_width_goal_line", geometry.boundary_width_goal_line))
+    return p;
   return std::nullopt;
 }
 

@@ -45,7 +45,8 @@ std::string team_robot(RobotId id) {
 }
 
 SimError nonfinite(const std::string& field, double value) {
-  return {"SUSANO_NONFINITE_VALUE", field + " must be a finite number, got " + std::to_string(value)};
+  return {"SUSANO_NONFINITE_VALUE",
+          field + " must be a finite number, got " + std::to_string(value)};
 }
 
 using NamedValue = std::pair<const char*, double>;
@@ -157,8 +158,8 @@ void Simulator::update_ball_relations() {
         hull_distance = rel.local.x() - front;
         facing_front = true;
       } else {
-        hull_distance = (rel.local - Eigen::Vector2d(front, std::copysign(half_width, rel.local.y())))
-                            .norm();
+        hull_distance =
+            (rel.local - Eigen::Vector2d(front, std::copysign(half_width, rel.local.y()))).norm();
       }
     } else {
       hull_distance = rel.local.norm() - specs.radius;
@@ -212,7 +213,8 @@ void Simulator::apply_dribblers() {
     const Eigen::Vector2d arm = (robot.specs().center_to_dribbler + rb) * forward;
     const Eigen::Vector2d hold = robot.position() + arm;
     const double omega = robot.angular_velocity();
-    const Eigen::Vector2d hold_velocity = robot.velocity() + omega * Eigen::Vector2d(-arm.y(), arm.x());
+    const Eigen::Vector2d hold_velocity =
+        robot.velocity() + omega * Eigen::Vector2d(-arm.y(), arm.x());
     const Eigen::Vector2d wanted =
         hold_velocity + (hold - ball_position) / config_.dribbler.centring_time;
     const Eigen::Vector2d force = m * (wanted - ball_velocity) / dt;
@@ -300,9 +302,9 @@ SimResult Simulator::command(TeamColor team, const RobotCommand& command) {
                               std::to_string(command.id) + ": " + what};
   };
   const auto nonfinite_error = [&](const NamedValue& bad) {
-    return error("SUSANO_NONFINITE_VALUE", std::string(bad.first) +
-                                               " must be a finite number, got " +
-                                               std::to_string(bad.second));
+    return error(
+        "SUSANO_NONFINITE_VALUE",
+        std::string(bad.first) + " must be a finite number, got " + std::to_string(bad.second));
   };
   if (command.id > kMaxRobotId) {
     return error("SUSANO_BAD_ROBOT_ID", "id must be at most " + std::to_string(kMaxRobotId));
@@ -350,9 +352,9 @@ SimResult Simulator::command(TeamColor team, const RobotCommand& command) {
 
 SimResult Simulator::teleport_ball(const BallTeleport& t) {
   const std::string prefix = "teleport ball: ";
-  for (const auto& [name, value] : {std::pair{"x", t.x}, std::pair{"y", t.y}, std::pair{"z", t.z},
-                                    std::pair{"vx", t.vx}, std::pair{"vy", t.vy},
-                                    std::pair{"vz", t.vz}}) {
+  for (const auto& [name, value] :
+       {std::pair{"x", t.x}, std::pair{"y", t.y}, std::pair{"z", t.z}, std::pair{"vx", t.vx},
+        std::pair{"vy", t.vy}, std::pair{"vz", t.vz}}) {
     if (value && !std::isfinite(*value)) return nonfinite(prefix + name, *value);
   }
   const BallState current = ball_->state();
@@ -371,8 +373,8 @@ SimResult Simulator::teleport_ball(const BallTeleport& t) {
   }
   if (z < 0.0) return SimError{"SUSANO_BAD_HEIGHT", prefix + "z must not be negative"};
   if (std::hypot(velocity.norm(), vz) > kMaxTeleportSpeed) {
-    return SimError{"SUSANO_TOO_FAST", prefix + "speed must be at most " +
-                                           std::to_string(kMaxTeleportSpeed) + " m/s"};
+    return SimError{"SUSANO_TOO_FAST",
+                    prefix + "speed must be at most " + std::to_string(kMaxTeleportSpeed) + " m/s"};
   }
   ball_->teleport(position, z, velocity, vz, t.roll);
   if (t.teleport_safely) {
@@ -401,13 +403,15 @@ SimResult Simulator::teleport_ball(const BallTeleport& t) {
 SimResult Simulator::teleport_robot(const RobotTeleport& t) {
   const std::string prefix = "teleport robot " + team_robot(t.id) + ": ";
   if (t.id.id > kMaxRobotId) {
-    return SimError{"SUSANO_BAD_ROBOT_ID", prefix + "id must be at most " + std::to_string(kMaxRobotId)};
+    return SimError{"SUSANO_BAD_ROBOT_ID",
+                    prefix + "id must be at most " + std::to_string(kMaxRobotId)};
   }
-  for (const auto& [name, value] : {std::pair{"x", t.x}, std::pair{"y", t.y},
-                                    std::pair{"orientation", t.orientation}}) {
+  for (const auto& [name, value] :
+       {std::pair{"x", t.x}, std::pair{"y", t.y}, std::pair{"orientation", t.orientation}}) {
     if (value && !std::isfinite(*value)) return nonfinite(prefix + name, *value);
   }
-  if (auto bad = check_finite({{"v_x", t.v_x}, {"v_y", t.v_y}, {"v_angular", t.v_angular}}, prefix)) {
+  if (auto bad =
+          check_finite({{"v_x", t.v_x}, {"v_y", t.v_y}, {"v_angular", t.v_angular}}, prefix)) {
     return bad;
   }
   Robot& robot = robots_[slot(t.id)];

@@ -47,7 +47,8 @@ class Simulator {
   [[nodiscard]] SimResult teleport_robot(const RobotTeleport& teleport);
 
   BallState ball() const { return ball_->state(); }
-  /// Robots on the field, ordered by team (blue first) then id. Valid until the next step or teleport.
+  /// Robots on the field, ordered by team (blue first) then id. Valid until the next step or
+  /// teleport.
   std::span<const RobotState> robots() const { return robot_states_; }
   std::optional<RobotState> robot(RobotId id) const;
 

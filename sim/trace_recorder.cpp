@@ -83,8 +83,8 @@ void make_trace_frame(const MatchTick& tick, TraceFrame& frame) {
   }
   frame.events.clear();
   if (tick.new_referee_command) {
-    frame.events.push_back({"command", tick.time, std::nullopt, std::nullopt, std::nullopt,
-                            frame.referee.command});
+    frame.events.push_back(
+        {"command", tick.time, std::nullopt, std::nullopt, std::nullopt, frame.referee.command});
   }
   for (const SimEvent& e : tick.sim_events) frame.events.push_back(sim_event_line(e));
   for (const GameEvent& e : tick.game_events) {
@@ -96,8 +96,8 @@ void make_trace_frame(const MatchTick& tick, TraceFrame& frame) {
     frame.events.push_back(std::move(line));
   }
   for (const std::string& error : tick.command_errors) {
-    frame.events.push_back({"command_error", tick.time, std::nullopt, std::nullopt, std::nullopt,
-                            error});
+    frame.events.push_back(
+        {"command_error", tick.time, std::nullopt, std::nullopt, std::nullopt, error});
   }
   frame.blue_annotations = tick.blue.annotations;
   frame.yellow_annotations = tick.yellow.annotations;

@@ -13,18 +13,28 @@ namespace susano::sim {
 inline constexpr double kBox2dUnitsPerMetre = 10.0;
 
 /// Box2D length units of a length [m].
-constexpr float to_b2(double metres) { return static_cast<float>(metres * kBox2dUnitsPerMetre); }
-inline b2Vec2 to_b2(const Eigen::Vector2d& v) { return {to_b2(v.x()), to_b2(v.y())}; }
+constexpr float to_b2(double metres) {
+  return static_cast<float>(metres * kBox2dUnitsPerMetre);
+}
+inline b2Vec2 to_b2(const Eigen::Vector2d& v) {
+  return {to_b2(v.x()), to_b2(v.y())};
+}
 
 /// Metres (or m/s) of a Box2D length (or velocity).
-constexpr double from_b2(float units) { return static_cast<double>(units) / kBox2dUnitsPerMetre; }
-inline Eigen::Vector2d from_b2(const b2Vec2& v) { return {from_b2(v.x), from_b2(v.y)}; }
+constexpr double from_b2(float units) {
+  return static_cast<double>(units) / kBox2dUnitsPerMetre;
+}
+inline Eigen::Vector2d from_b2(const b2Vec2& v) {
+  return {from_b2(v.x), from_b2(v.y)};
+}
 
 /// Box2D force units of a force [N], masses kept in kg: 1 N = 10 kg unit/s^2.
 constexpr float force_to_b2(double newtons) {
   return static_cast<float>(newtons * kBox2dUnitsPerMetre);
 }
-inline b2Vec2 force_to_b2(const Eigen::Vector2d& f) { return {force_to_b2(f.x()), force_to_b2(f.y())}; }
+inline b2Vec2 force_to_b2(const Eigen::Vector2d& f) {
+  return {force_to_b2(f.x()), force_to_b2(f.y())};
+}
 
 /// Box2D torque units of a torque [N m]: lengths scale twice.
 constexpr float torque_to_b2(double newton_metres) {

@@ -27,9 +27,8 @@ WheelVelocity WheelKinematics::wheels_from_local(const LocalVelocity& local) con
 }
 
 LocalVelocity WheelKinematics::local_from_wheels(const WheelVelocity& wheels) const {
-  const Eigen::Vector3d v =
-      inverse_ * Eigen::Vector4d(wheels.front_right, wheels.back_right, wheels.back_left,
-                                 wheels.front_left);
+  const Eigen::Vector3d v = inverse_ * Eigen::Vector4d(wheels.front_right, wheels.back_right,
+                                                       wheels.back_left, wheels.front_left);
   return {v[0], v[1], v[2]};
 }
 

@@ -20,8 +20,8 @@ class WheelKinematics {
   LocalVelocity local_from_wheels(const WheelVelocity& wheels) const;
 
  private:
-  Eigen::Matrix<double, 4, 3> forward_;   // local velocity -> wheels
-  Eigen::Matrix<double, 3, 4> inverse_;   // pseudo-inverse
+  Eigen::Matrix<double, 4, 3> forward_;  // local velocity -> wheels
+  Eigen::Matrix<double, 3, 4> inverse_;  // pseudo-inverse
 };
 
 }  // namespace susano::sim

@@ -34,7 +34,7 @@ ChaserController::ChaserController(TeamColor team, ChaserParams params)
     : world_(team), params_(params) {}
 
 Eigen::Vector2d ChaserController::waiting_spot(const Eigen::Vector2d& ball,
-                                              const Eigen::Vector2d& own_goal, int index) const {
+                                               const Eigen::Vector2d& own_goal, int index) const {
   // Spots alternate left and right of the line from the ball to our goal. Near a corner some of
   // them lie outside the field: keep turning until one is inside and legal.
   constexpr int kTries = 12;
@@ -55,7 +55,7 @@ Eigen::Vector2d ChaserController::waiting_spot(const Eigen::Vector2d& ball,
 }
 
 Eigen::Vector2d ChaserController::clear_of_placement(const SeenRobot& robot,
-                                                    Eigen::Vector2d target) const {
+                                                     Eigen::Vector2d target) const {
   const auto& designated = world_.referee().designated_position();
   if (!designated || !world_.ball()) return target;
   // Stand off the line from the ball to the placement target (rules: 0.5 m), on the robot's side.
@@ -96,10 +96,10 @@ RobotCommand ChaserController::place_ball(const SeenRobot& robot, const Eigen::V
   const Eigen::Vector2d from_ball = robot.position - ball;
   const double behind = -from_ball.dot(direction);
   const double lateral = std::abs(cross(direction, from_ball));
-  const bool lined_up = behind > 0.0 && behind < kBallOnFront + params_.placement_grab_tolerance &&
-                        lateral < params_.lateral_tolerance &&
-                        std::abs(normalize_angle(heading - robot.orientation)) <
-                            params_.alignment_tolerance;
+  const bool lined_up =
+      behind > 0.0 && behind < kBallOnFront + params_.placement_grab_tolerance &&
+      lateral < params_.lateral_tolerance &&
+      std::abs(normalize_angle(heading - robot.orientation)) < params_.alignment_tolerance;
   c.dribbler_speed = params_.placement_dribbler_rpm;
   const Eigen::Vector2d behind_ball = ball - direction * (kBallOnFront + params_.approach_distance);
   const FieldGeometry& field = world_.field();
@@ -228,8 +228,7 @@ void ChaserController::tick(const Observation& observation, TeamCommand& command
   const auto& robots = world_.own_robots();
   command.annotations.strategy = "chaser";
 
-  if (situation == GameSituation::kHalt || situation == GameSituation::kTimeout ||
-      !world_.ball()) {
+  if (situation == GameSituation::kHalt || situation == GameSituation::kTimeout || !world_.ball()) {
     for (const SeenRobot& r : robots) command.robots.push_back(velocity_command(r.id.id, {}));
     return;
   }
@@ -287,7 +286,8 @@ void ChaserController::tick(const Observation& observation, TeamCommand& command
       }
       case GameSituation::kOurPlacement:
         if (taker && world_.referee().designated_position()) {
-          command.robots.push_back(place_ball(robot, ball, *world_.referee().designated_position()));
+          command.robots.push_back(
+              place_ball(robot, ball, *world_.referee().designated_position()));
         } else {
           command.robots.push_back(
               hold_position(robot, clear_of_placement(robot, waiting), params_.stop_speed));

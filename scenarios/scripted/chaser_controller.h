@@ -12,18 +12,18 @@
 namespace susano::scenarios {
 
 struct ChaserParams {
-  double kick_speed = 5.0;           // [m/s] straight kick towards the goal
-  double approach_distance = 0.05;   // [m] gap behind the ball before the final approach
-  double alignment_tolerance = 0.08; // [rad] heading error allowed for the final approach
-  double lateral_tolerance = 0.03;   // [m] offset from the kick line allowed for the approach
-  double stop_distance = 0.8;        // [m] from the ball during STOP (rules: 0.5 from the hull)
-  double route_margin = 0.1;         // [m] robots walk round the ball this much inside that
-  double stop_speed = 1.2;           // [m/s] during STOP (rules: 1.5)
-  double defense_margin = 0.15;      // [m] field robots keep this far out of defense areas
+  double kick_speed = 5.0;            // [m/s] straight kick towards the goal
+  double approach_distance = 0.05;    // [m] gap behind the ball before the final approach
+  double alignment_tolerance = 0.08;  // [rad] heading error allowed for the final approach
+  double lateral_tolerance = 0.03;    // [m] offset from the kick line allowed for the approach
+  double stop_distance = 0.8;         // [m] from the ball during STOP (rules: 0.5 from the hull)
+  double route_margin = 0.1;          // [m] robots walk round the ball this much inside that
+  double stop_speed = 1.2;            // [m/s] during STOP (rules: 1.5)
+  double defense_margin = 0.15;       // [m] field robots keep this far out of defense areas
   // Ball placement by the team: carried on the dribbler, gently (the grip holds about 3 m/s^2).
-  double placement_speed = 0.8;          // [m/s]
-  double placement_braking = 1.5;        // [m/s^2]
-  double placement_dribbler_rpm = 5000;  // [rpm]
+  double placement_speed = 0.8;            // [m/s]
+  double placement_braking = 1.5;          // [m/s^2]
+  double placement_dribbler_rpm = 5000;    // [rpm]
   double placement_grab_tolerance = 0.03;  // [m] beyond touching that still counts as on the front
   double placement_done_distance = 0.05;   // [m] ball to target (rules: 0.15)
   double placement_clearance = 0.15;       // [m] the placer backs off this far from the ball

@@ -11,7 +11,9 @@ namespace {
 constexpr std::array<std::string_view, 2> kNames = {"chaser", "idle"};
 }  // namespace
 
-std::span<const std::string_view> controller_names() { return kNames; }
+std::span<const std::string_view> controller_names() {
+  return kNames;
+}
 
 std::unique_ptr<Controller> make_controller(std::string_view name, TeamColor team) {
   if (name == "chaser") return std::make_unique<ChaserController>(team);

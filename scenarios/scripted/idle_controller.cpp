@@ -13,12 +13,20 @@ namespace {
 // Formation spots as (fraction of the half length from the centre towards our goal, fraction of
 // the half width): a block of defenders, then midfielders, then a front line.
 constexpr std::array<std::array<double, 2>, 10> kFormation = {{
-    {0.55, 0.35}, {0.55, -0.35}, {0.4, 0.0}, {0.3, 0.6}, {0.3, -0.6},
-    {0.2, 0.25}, {0.2, -0.25}, {0.1, 0.75}, {0.1, -0.75}, {0.1, 0.0},
+    {0.55, 0.35},
+    {0.55, -0.35},
+    {0.4, 0.0},
+    {0.3, 0.6},
+    {0.3, -0.6},
+    {0.2, 0.25},
+    {0.2, -0.25},
+    {0.1, 0.75},
+    {0.1, -0.75},
+    {0.1, 0.0},
 }};
-constexpr double kKeeperDepth = 0.15;  // [m] in front of the goal line
-constexpr double kStopDistance = 0.65; // [m] from the ball (rules: 0.5)
-constexpr double kStopSpeed = 1.2;     // [m/s] (rules: 1.5)
+constexpr double kKeeperDepth = 0.15;   // [m] in front of the goal line
+constexpr double kStopDistance = 0.65;  // [m] from the ball (rules: 0.5)
+constexpr double kStopSpeed = 1.2;      // [m/s] (rules: 1.5)
 
 }  // namespace
 
@@ -60,7 +68,8 @@ void IdleController::tick(const Observation& observation, TeamCommand& command) 
       }
     } else {
       target = formation_spot(field, side, index++);
-      if (keep_away && world_.ball()) target = away_from(world_.ball()->position, target, kStopDistance);
+      if (keep_away && world_.ball())
+        target = away_from(world_.ball()->position, target, kStopDistance);
       if (world_.ball()) heading = angle_of(world_.ball()->position - robot.position);
     }
     c.move = move_to(robot, target, heading, limits);

@@ -11,11 +11,11 @@
 namespace susano::scenarios {
 
 struct MotionLimits {
-  double max_speed = 2.5;         // [m/s]
-  double braking = 2.5;           // [m/s^2] planned deceleration towards the target
-  double max_angular = 6.0;       // [rad/s]
-  double heading_gain = 5.0;      // [1/s] angular speed per radian of heading error
-  double arrival_distance = 0.01; // [m] closer than this counts as there
+  double max_speed = 2.5;          // [m/s]
+  double braking = 2.5;            // [m/s^2] planned deceleration towards the target
+  double max_angular = 6.0;        // [rad/s]
+  double heading_gain = 5.0;       // [1/s] angular speed per radian of heading error
+  double arrival_distance = 0.01;  // [m] closer than this counts as there
 };
 
 /// Global velocity that takes `robot` to `target` facing `heading` [rad].

@@ -78,10 +78,9 @@ void run_match_scene(benchmark::State& state, Division division, int robots_per_
     sim.step();
     sim.clear_events();
   }
-  state.counters["us_per_step"] =
-      benchmark::Counter(static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                         benchmark::Counter::OneK::kIs1000);
+  state.counters["us_per_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::OneK::kIs1000);
   state.counters["realtime_factor"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * sim.config().dt, benchmark::Counter::kIsRate);
 }
@@ -104,10 +103,14 @@ void BM_OneRollingBall(benchmark::State& state) {
 }
 BENCHMARK(BM_OneRollingBall)->Unit(benchmark::kMicrosecond);
 
-void BM_DivisionB_6v6(benchmark::State& state) { run_match_scene(state, Division::kB, 6); }
+void BM_DivisionB_6v6(benchmark::State& state) {
+  run_match_scene(state, Division::kB, 6);
+}
 BENCHMARK(BM_DivisionB_6v6)->Unit(benchmark::kMicrosecond);
 
-void BM_DivisionA_11v11(benchmark::State& state) { run_match_scene(state, Division::kA, 11); }
+void BM_DivisionA_11v11(benchmark::State& state) {
+  run_match_scene(state, Division::kA, 11);
+}
 BENCHMARK(BM_DivisionA_11v11)->Unit(benchmark::kMicrosecond);
 
 // The same bodies and fixtures as BM_DivisionA_11v11, in a plain b2World: no contact listener,
@@ -122,9 +125,9 @@ void BM_BareBox2d_11v11(benchmark::State& state) {
   for (TeamColor team : kTeamColors) {
     for (int i = 0; i < kRobots; ++i) {
       const Eigen::Vector2d p = start_position(team, i, kRobots);
-      b2Body* body = create_robot_body(world, config.specs(team),
-                                       static_cast<std::uint32_t>(robots.size()), to_b2(p),
-                                       team == TeamColor::kBlue ? 0.0f : 3.14159f);
+      b2Body* body =
+          create_robot_body(world, config.specs(team), static_cast<std::uint32_t>(robots.size()),
+                            to_b2(p), team == TeamColor::kBlue ? 0.0f : 3.14159f);
       robots.push_back({body, {team, i}});
     }
   }

@@ -34,7 +34,8 @@ TEST_P(StraightKick, StopsWhereTheClosedFormSays) {
   const auto [speed, direction_deg] = GetParam();
   // A Division A field, so that even 2.5 m/s (about 5.2 m) stays clear of the walls.
   Simulator sim(SimConfig::for_division(Division::kA));
-  const StopResult result = roll_until_stopped(sim, speed, direction_deg * std::numbers::pi / 180.0);
+  const StopResult result =
+      roll_until_stopped(sim, speed, direction_deg * std::numbers::pi / 180.0);
   const BallModel model(sim.config().ball_model);
   const double expected_distance = model.stop_distance(speed);
   const double expected_time = model.stop_time(speed);

@@ -57,8 +57,8 @@ TEST(Kicker, ClampsToTheRobotsMaximum) {
   ASSERT_FALSE(sim.command(TeamColor::kBlue, kick_command(10.0)).has_value());
   sim.step();
   ASSERT_EQ(count_kicks(sim), 1);
-  EXPECT_NEAR(sim.events().back().speed,
-              sim.config().specs(TeamColor::kBlue).max_linear_kick_speed, 1e-3);
+  EXPECT_NEAR(sim.events().back().speed, sim.config().specs(TeamColor::kBlue).max_linear_kick_speed,
+              1e-3);
 }
 
 TEST(Kicker, NeedsTheBallOnTheFront) {
@@ -256,9 +256,8 @@ TEST(Dribbler, AnotherRobotTakesTheBallAway) {
   Simulator sim(division_b_config());
   robot_with_ball_on_front(sim);
   const RobotId thief{TeamColor::kYellow, 3};
-  const Eigen::Vector2d hold(sim.config().specs(TeamColor::kBlue).center_to_dribbler +
-                                 sim.config().ball_radius,
-                             0.0);
+  const Eigen::Vector2d hold(
+      sim.config().specs(TeamColor::kBlue).center_to_dribbler + sim.config().ball_radius, 0.0);
   place_robot(sim, thief, hold.x(), 0.5, -std::numbers::pi / 2.0);
   for (int i = 0; i < 300; ++i) {
     ASSERT_FALSE(

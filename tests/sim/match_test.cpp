@@ -70,8 +70,8 @@ TEST(Match, RunsForItsDurationInTicks) {
   const MatchConfig config = short_match(3.0, 1);
   const MatchSummary s = play(config);
   EXPECT_NEAR(s.sim_seconds, 3.0, config.sim.dt * config.steps_per_tick);
-  EXPECT_EQ(s.ticks, static_cast<std::uint64_t>(std::lround(
-                         3.0 / (config.sim.dt * config.steps_per_tick))));
+  EXPECT_EQ(s.ticks,
+            static_cast<std::uint64_t>(std::lround(3.0 / (config.sim.dt * config.steps_per_tick))));
 }
 
 // Sees what the controller is given each tick.

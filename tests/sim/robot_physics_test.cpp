@@ -20,7 +20,9 @@ using testing::place_robot;
 constexpr RobotId kBlue0{TeamColor::kBlue, 0};
 
 // Puts the ball out of the way in a corner, so that robots meet only each other.
-void move_ball_away(Simulator& sim) { testing::place_ball(sim, -4.5, -3.2); }
+void move_ball_away(Simulator& sim) {
+  testing::place_ball(sim, -4.5, -3.2);
+}
 
 TEST(RobotDrive, SpeedsUpWithTheSpeedUpLimitAndHoldsTheTarget) {
   Simulator sim(division_b_config());
@@ -177,11 +179,9 @@ TEST(RobotCollisions, RobotsStayInsideTheWalls) {
 
 TEST(MotionControl, EllipticalLimitUsesBrakeAlongTheMotion) {
   RobotLimits limits;
-  const Eigen::Vector2d a =
-      limited_linear_acceleration({2.0, 0.0}, {0.0, 0.0}, limits, 0.005);
+  const Eigen::Vector2d a = limited_linear_acceleration({2.0, 0.0}, {0.0, 0.0}, limits, 0.005);
   EXPECT_NEAR(a.x(), -limits.acc_brake_absolute_max, 1e-9);
-  const Eigen::Vector2d b =
-      limited_linear_acceleration({2.0, 0.0}, {2.0, 2.0}, limits, 0.005);
+  const Eigen::Vector2d b = limited_linear_acceleration({2.0, 0.0}, {2.0, 2.0}, limits, 0.005);
   EXPECT_NEAR(b.y(), limits.acc_speedup_absolute_max, 1e-9);
   EXPECT_NEAR(b.x(), 0.0, 1e-9);
 }

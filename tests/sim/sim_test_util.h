@@ -9,7 +9,9 @@
 
 namespace susano::sim::testing {
 
-inline SimConfig division_b_config() { return SimConfig::for_division(Division::kB); }
+inline SimConfig division_b_config() {
+  return SimConfig::for_division(Division::kB);
+}
 
 inline void place_robot(Simulator& sim, RobotId id, double x, double y, double orientation) {
   RobotTeleport t;
