@@ -208,13 +208,13 @@ bool Match::tick() {
   observation_.time = t;
   observation_.geometry_is_new = false;
   std::size_t frames = 0;
-  for (const SSL_WrapperPacket& packet : delivered_) {
+  for (const SSL_WrapperPacket& packet : delivered_.packets()) {
     if (packet.has_detection()) ++frames;
   }
   if (observation_.detections.size() < frames) observation_.detections.resize(frames);
   observation_.detections.resize(frames);
   std::size_t next = 0;
-  for (const SSL_WrapperPacket& packet : delivered_) {
+  for (const SSL_WrapperPacket& packet : delivered_.packets()) {
     if (packet.has_detection()) observation_.detections[next++].CopyFrom(packet.detection());
     if (packet.has_geometry()) {
       if (!observation_.geometry) observation_.geometry.emplace();
@@ -239,7 +239,7 @@ bool Match::tick() {
   last_command_counter_ = referee_.message().command_counter();
   const MatchTick tick{
       t,          simulator_,    tick_events_,    referee_.message(), referee_.new_game_events(),
-      delivered_, blue_command_, yellow_command_, command_errors_,    new_command};
+      delivered_.packets(), blue_command_, yellow_command_, command_errors_,    new_command};
   for (MatchObserver* observer : observers_) observer->on_tick(tick);
 
   if (finished() && !ended_) {

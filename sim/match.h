@@ -14,6 +14,7 @@
 #include "common/robot_command.h"
 #include "messages_robocup_ssl_wrapper.pb.h"
 #include "sim/game_controller.h"
+#include "sim/packet_buffer.h"
 #include "sim/simulator.h"
 #include "sim/vision.h"
 #include "sim/vision_realism.h"
@@ -115,7 +116,7 @@ class Match {
   std::vector<MatchObserver*> observers_;
 
   std::vector<SimEvent> tick_events_;
-  std::vector<SSL_WrapperPacket> delivered_;
+  PacketBuffer delivered_;
   std::optional<SSL_GeometryData> latest_geometry_;
   Observation observation_;
   TeamCommand blue_command_;

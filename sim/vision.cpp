@@ -149,6 +149,13 @@ void Vision::deliver(double now, std::vector<SSL_WrapperPacket>& out) {
   }
 }
 
+void Vision::deliver(double now, PacketBuffer& out) {
+  while (!queue_.empty() && queue_.front_arrival() <= now + kTimeTolerance) {
+    out.append().CopyFrom(queue_.front());
+    queue_.pop();
+  }
+}
+
 void Vision::fill_frame(std::size_t camera_index, double t, double elapsed, const BallState& ball,
                         std::span<const RobotState> robots, SSL_DetectionFrame& frame) {
   const Camera& camera = cameras_[camera_index];

@@ -15,6 +15,7 @@
 #include "messages_robocup_ssl_wrapper.pb.h"
 #include "sim/body_state.h"
 #include "sim/camera.h"
+#include "sim/packet_buffer.h"
 #include "sim/packet_delay_queue.h"
 #include "sim/random.h"
 #include "sim/vision_realism.h"
@@ -61,6 +62,8 @@ class Vision {
   /// or before `now` [s] (simulated), in capture order and, within a capture, geometry first
   /// and then camera order.
   void deliver(double now, std::vector<SSL_WrapperPacket>& out);
+  /// The same into a reusable buffer: no allocation once the buffer has seen a tick like this.
+  void deliver(double now, PacketBuffer& out);
 
   /// The geometry packet's content (field, calibrations, ball models), as sent.
   const SSL_GeometryData& geometry() const { return geometry_; }
