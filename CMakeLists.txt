@@ -39,7 +39,7 @@ set(SUSANO_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(common)
 add_subdirectory(sim)
-# ai/ joins the build with the issues that fill it.
+add_subdirectory(ai)
 add_subdirectory(scenarios)
 add_subdirectory(renderings)
 add_subdirectory(cli)

@@ -13,5 +13,6 @@ endfunction()
 
 add_subdirectory(common)
 add_subdirectory(sim)
+add_subdirectory(ai)
 add_subdirectory(renderings)
 add_subdirectory(cli)
