@@ -1,2 +1,8 @@
 # Tests of ai/.
 susano_add_test(NAME ai_tests SOURCES team_frame_test.cpp LIBS susano_ai)
+# Possession, prediction, marking and interception (TDP eq. (1)-(13), the ball model).
+susano_add_test(NAME ai_prediction_tests
+  SOURCES
+    allocation_counter.cpp
+    possession_test.cpp
+  LIBS susano_ai)

@@ -1,0 +1,159 @@
+// The ball possession finder of the seed (TDP section 2.2, eq. (1)-(8)): which team owns the
+// ball, rated from each robot's distance to the ball and the ball's angle off its heading.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "ai/world_state.h"
+#include "common/geometry.h"
+
+namespace susano::ai {
+
+/// Which team the finder thinks owns the ball (TDP eq. (7)).
+enum class Possession { kFriend, kOpponent, kAmbiguous };
+/// "friend", "opponent" or "ambiguous", for annotations and traces.
+std::string_view to_string(Possession possession);
+
+/// The finder's constants, with the seed's values as defaults.
+struct PossessionParams {
+  /// TDP eq. (2): filtering coefficient alpha = 0.005, the weight of the newest speed sample.
+  /// Applied once per update (per AI tick): at 66.7 Hz the filter's time constant is about
+  /// 1 / (alpha f) = 3 s. The seed does not say at which rate it ran.
+  double alpha = 0.005;
+  /// TDP section 2.2 and eq. (8): speed threshold V_stop = 0.3 m/s [m/s].
+  double stop_speed = 0.3;
+  /// TDP eq. (3): limit distance of ball domination L_limit = 500 mm [m].
+  double distance_limit = 0.5;
+  /// TDP eq. (4): limit angle for controlling the ball with the dribbler, theta_robot =
+  /// 90 degrees [rad].
+  double angle_limit = to_radians(90.0);
+  /// TDP eq. (7): minimum difference of the team ratings E_th = 0.005 (E is dimensionless).
+  double evaluation_threshold = 0.005;
+};
+
+/// TDP eq. (1): a velocity as a speed and the polar angle of its direction.
+struct PolarVelocity {
+  double speed = 0.0;  // v_r [m/s], the speed scalar |v|
+  double angle = 0.0;  // v_theta [rad] in (-pi, pi]: 0 towards the opponent's goal (+x)
+};
+
+/// TDP eq. (1) in the seed's polar frame (origin at the centre of our goal, polar axis along
+/// +x of the team frame, towards the opponent's goal).
+///
+/// What that origin changes: nothing, for a velocity. A velocity is a free vector; moving the
+/// origin from the field centre to our goal centre shifts positions, not directions, so v_r is
+/// |v| and v_theta is the team-frame direction of the ball's motion (0 towards the opponent's
+/// goal, +-pi towards ours). The origin would matter only if v_r were read as the radial
+/// component dr/dt (towards or away from our goal); the seed calls v_r "the speed scalar" and
+/// compares its average with a stop speed, and under the radial reading a ball crossing the
+/// field at a constant distance from our goal would count as stopped, so Susano does not read
+/// it that way. Eq. (3)-(4) use only robot-relative quantities, which are origin-free as well.
+/// v_theta enters none of eq. (2)-(8); the finder reports it for annotations.
+PolarVelocity polar_velocity(const Vec2& velocity);
+
+/// TDP eq. (2): V_n = alpha v_n + (1 - alpha) V_{n-1}, on the speed scalar v_rn [m/s].
+///
+/// The seed writes v_n (the vector of eq. (1)) but calls the result "the filtered ball speed"
+/// and "the average ball speed" and compares it with the speed V_stop, so Susano filters the
+/// speed. Filtering the vector and taking its length would differ only when the ball changes
+/// direction: a ball bouncing off a wall or a robot at 2 m/s would see its filtered vector shrink
+/// (opposite samples cancel), could fall below V_stop while the ball is fast and then "cross"
+/// V_stop again, a false kick for eq. (8). The speed filter has no such artefact.
+double filter_speed(double previous_filtered, double speed, double alpha);
+
+/// TDP eq. (3): E_L = 1 - r_ball / L_limit for r_ball < L_limit, else 0. `distance` [m].
+double distance_evaluation(double distance, double distance_limit);
+
+/// TDP eq. (4): E_theta = 1 - |theta_ball| / theta_robot for |theta_ball| <= theta_robot,
+/// else 0. `angle` [rad].
+double angle_evaluation(double angle, double angle_limit);
+
+/// One robot's rating of ball domination, TDP eq. (3)-(5), for annotations.
+struct RobotPossessionEvaluation {
+  std::uint32_t id = 0;
+  bool ours = false;
+  double distance = 0.0;    // r_ball [m], robot centre to ball centre
+  double angle = 0.0;       // theta_ball [rad] in (-pi, pi], from the heading to the ball
+  double e_distance = 0.0;  // E_L, eq. (3)
+  double e_angle = 0.0;     // E_theta, eq. (4)
+  double e_robot = 0.0;     // E_robot = E_L E_theta, eq. (5)
+};
+
+/// TDP eq. (3)-(5) for `robot` and a ball at `ball` [m]. theta_ball is the angle between the
+/// robot's heading (its centre line, through the dribbler) and the direction from the robot's
+/// centre to the ball; r_ball is measured between the centres (a ball held at the dribbler of a
+/// robot with centre_to_dribbler 0.075 m is about 0.097 m away: E_L about 0.81).
+RobotPossessionEvaluation evaluate_robot(const TrackedRobot& robot, const Vec2& ball,
+                                         const PossessionParams& params);
+
+/// TDP eq. (7): friend when E_friend > E_opponent + E_th, opponent when E_opponent > E_friend +
+/// E_th, else ambiguous.
+Possession compare_teams(double e_friend, double e_opponent, double evaluation_threshold);
+
+/// TDP eq. (8): the filtered speed has just crossed above V_stop (V_n > V_stop and V_{n-1} <=
+/// V_stop), which the seed takes for a kick.
+bool kick_detected(double filtered_speed, double previous_filtered_speed, double stop_speed);
+
+/// What the finder computed in its last update, for annotations.
+struct PossessionReport {
+  Possession estimate = Possession::kAmbiguous;
+  bool ball_visible = false;             // false: nothing was computed, the estimate was kept
+  bool ball_out = false;                 // the ball was out of the field: the estimate was reset
+  PolarVelocity velocity;                // eq. (1), this update's measured ball velocity
+  double filtered_speed = 0.0;           // V_n [m/s], eq. (2)
+  double previous_filtered_speed = 0.0;  // V_{n-1} [m/s]
+  bool evaluated = false;   // V_n <= V_stop: the estimate came from eq. (7) this update
+  bool kick = false;        // eq. (8) fired this update
+  bool holding = false;     // V_n > V_stop: the previous estimate was retained
+  double e_friend = 0.0;    // E_friend, eq. (6)
+  double e_opponent = 0.0;  // E_opponent, eq. (6)
+};
+
+/// TDP section 2.2 as a per-tick filter. Each update with a visible ball:
+///  1. filters the ball's speed (eq. (1)-(2));
+///  2. if the ball is out of the field (its centre more than a ball radius beyond the outer edge
+///     of the field lines, so the whole ball has crossed them, as in the rules), the estimate is
+///     reset to ambiguous: the seed ends the kick's retention there and says nothing more, and
+///     Susano leaves an out ball to the referee;
+///  3. if V_n <= V_stop, rates every robot (eq. (3)-(5)), takes each team's best (eq. (6)) and
+///     compares them (eq. (7));
+///  4. if V_n > V_stop, keeps the previous estimate: after a kick (eq. (8), the crossing of V_stop)
+///     until the ball leaves the field or V_n is no longer above V_stop. A fast ball that no
+///     crossing explains (the first updates, a ball back from out of the field) also keeps the
+///     previous estimate, which is then ambiguous.
+/// The filter starts at the first measured speed, so a ball already moving when the finder starts
+/// is not taken for a kick. An invisible ball changes nothing. Per-robot ratings are computed on
+/// every update with a visible ball, for annotations, even when eq. (7) is not applied.
+/// Allocation-free per update for up to kMaxRobotId + 1 robots per team.
+class PossessionFinder {
+ public:
+  explicit PossessionFinder(PossessionParams params = {});
+
+  /// One tick: the new estimate.
+  Possession update(const WorldState& world);
+
+  /// The current estimate (ambiguous before the first update).
+  Possession estimate() const { return report_.estimate; }
+  /// The numbers behind the last update.
+  const PossessionReport& report() const { return report_; }
+  /// Our robots' ratings of the last update, in the world state's order.
+  std::span<const RobotPossessionEvaluation> friends() const { return friends_; }
+  /// The opponent's robots' ratings of the last update, in the world state's order.
+  std::span<const RobotPossessionEvaluation> opponents() const { return opponents_; }
+  const PossessionParams& params() const { return params_; }
+
+  /// Forget the history (filter and estimate), as before the first update.
+  void reset();
+
+ private:
+  PossessionParams params_;
+  PossessionReport report_;
+  bool started_ = false;  // the filter holds a value
+  std::vector<RobotPossessionEvaluation> friends_;
+  std::vector<RobotPossessionEvaluation> opponents_;
+};
+
+}  // namespace susano::ai
