@@ -4,5 +4,6 @@ susano_add_test(NAME ai_tests SOURCES team_frame_test.cpp LIBS susano_ai)
 susano_add_test(NAME ai_prediction_tests
   SOURCES
     allocation_counter.cpp
+    linear_prediction_test.cpp
     possession_test.cpp
   LIBS susano_ai)
