@@ -5,5 +5,6 @@ susano_add_test(NAME ai_prediction_tests
   SOURCES
     allocation_counter.cpp
     linear_prediction_test.cpp
+    man_to_man_test.cpp
     possession_test.cpp
   LIBS susano_ai)
