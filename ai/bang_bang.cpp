@@ -1,0 +1,129 @@
+// Bang-bang motion times in closed form (one axis) and by bisection over the split of the
+// limits (two axes). Symbols: s distance, v0 initial speed, a_u speed-up, a_b braking, v_m max.
+#include "ai/bang_bang.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace susano::ai {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// Bisection steps of the synchronized-axes split: (pi / 2) / 2^30 is about 1.5e-9 rad.
+constexpr int kMaxSplitIterations = 30;
+/// The split is good enough when both axes arrive within this of each other [s].
+constexpr double kSplitTolerance = 1e-6;
+
+double finite_or_zero(double x) {
+  return std::isfinite(x) ? x : 0.0;
+}
+
+bool usable(const BangBangLimits& l) {
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
+}
+
+/// Time to cover s >= 0 from speed 0 <= v0 <= v_m (towards the target) when stopping distance
+/// v0^2 / (2 a_b) <= s: speed up to the peak speed, cruise if the peak is capped, brake.
+double speed_up_then_brake(double s, double v0, const BangBangLimits& l) {
+  const double a_u = l.acc_speedup;
+  const double a_b = l.acc_brake;
+  const double v_m = l.max_speed;
+  // Triangle: (v_p^2 - v0^2) / (2 a_u) + v_p^2 / (2 a_b) = s.
+  const double v_peak = std::sqrt((2.0 * a_u * a_b * s + a_b * v0 * v0) / (a_u + a_b));
+  if (v_peak <= v_m) return (v_peak - v0) / a_u + v_peak / a_b;
+  // Trapezoid: speed up to v_m, cruise, brake.
+  const double d_up = (v_m * v_m - v0 * v0) / (2.0 * a_u);
+  const double d_brake = v_m * v_m / (2.0 * a_b);
+  return (v_m - v0) / a_u + v_m / a_b + std::max(0.0, s - d_up - d_brake) / v_m;
+}
+
+/// Time for s >= 0 from v0 >= 0 (towards the target), limits usable.
+double towards(double s, double v0, const BangBangLimits& l) {
+  const double a_b = l.acc_brake;
+  const double v_m = l.max_speed;
+  const double d_stop = v0 * v0 / (2.0 * a_b);
+  if (d_stop >= s) {
+    // Too fast to stop in time: brake at once, overshoot by d_stop - s, come back from rest.
+    const double back = d_stop - s;
+    return v0 / a_b + (back > 0.0 ? speed_up_then_brake(back, 0.0, l) : 0.0);
+  }
+  if (v0 > v_m) {
+    // Above the speed cap: brake to v_m, cruise, brake to rest on the point. Stopping from v0
+    // fits in s, so stopping from v_m after the slow-down fits in the rest.
+    const double d_slow = (v0 * v0 - v_m * v_m) / (2.0 * a_b);
+    const double d_brake = v_m * v_m / (2.0 * a_b);
+    return (v0 - v_m) / a_b + std::max(0.0, s - d_slow - d_brake) / v_m + v_m / a_b;
+  }
+  return speed_up_then_brake(s, v0, l);
+}
+
+BangBangLimits scaled(const BangBangLimits& l, double factor) {
+  return {l.acc_speedup * factor, l.acc_brake * factor, l.max_speed * factor};
+}
+
+}  // namespace
+
+BangBangLimits bang_bang_limits(const RobotLimits& limits) {
+  return {limits.acc_speedup_absolute_max, limits.acc_brake_absolute_max, limits.vel_absolute_max};
+}
+
+double bang_bang_time(double distance, double initial_speed_along, const BangBangLimits& limits) {
+  double s = finite_or_zero(distance);
+  double v0 = finite_or_zero(initial_speed_along);
+  if (s < 0.0) {
+    s = -s;
+    v0 = -v0;
+  }
+  if (s == 0.0 && v0 == 0.0) return 0.0;
+  if (!usable(limits)) return kInfinity;
+  if (v0 < 0.0) {
+    // Moving away: brake to rest first, which adds the braking distance to the way back.
+    const double t_brake = -v0 / limits.acc_brake;
+    return t_brake + towards(s + v0 * v0 / (2.0 * limits.acc_brake), 0.0, limits);
+  }
+  return towards(s, v0, limits);
+}
+
+double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits) {
+  return bang_bang_time(distance, initial_speed_along, bang_bang_limits(limits));
+}
+
+double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_velocity,
+                         const RobotLimits& limits) {
+  const BangBangLimits full = bang_bang_limits(limits);
+  const Vec2 d = to - from;
+  const double sx = finite_or_zero(d.x());
+  const double sy = finite_or_zero(d.y());
+  const double vx = finite_or_zero(initial_velocity.x());
+  const double vy = finite_or_zero(initial_velocity.y());
+  const auto time_x = [&](double a) { return bang_bang_time(sx, vx, scaled(full, std::cos(a))); };
+  const auto time_y = [&](double a) { return bang_bang_time(sy, vy, scaled(full, std::sin(a))); };
+  // An axis with nothing to do takes no share of the limits.
+  if (sx == 0.0 && vx == 0.0) return bang_bang_time(sy, vy, full);
+  if (sy == 0.0 && vy == 0.0) return bang_bang_time(sx, vx, full);
+  if (!usable(full)) return kInfinity;
+  // t_x grows with a (x gets less), t_y shrinks: bisect for t_x = t_y. The arrival time of the
+  // pair is max(t_x, t_y), smallest at the crossing.
+  double lo = 0.0;
+  double hi = kPi / 2.0;
+  double best = kInfinity;
+  for (int i = 0; i < kMaxSplitIterations; ++i) {
+    const double a = 0.5 * (lo + hi);
+    const double tx = time_x(a);
+    const double ty = time_y(a);
+    best = std::min(best, std::max(tx, ty));
+    if (std::abs(tx - ty) <= kSplitTolerance) break;
+    if (tx < ty) {
+      lo = a;
+    } else {
+      hi = a;
+    }
+  }
+  return best;
+}
+
+}  // namespace susano::ai
