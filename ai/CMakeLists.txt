@@ -1,6 +1,7 @@
 # susano_ai: the Susano team AI (MCT Susano Logics 2019 design). Sees only observations (common),
 # never the simulator.
 add_library(susano_ai
+  ball_prediction.cpp
   bang_bang.cpp
   man_to_man.cpp
   possession.cpp

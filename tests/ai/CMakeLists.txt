@@ -4,6 +4,7 @@ susano_add_test(NAME ai_tests SOURCES team_frame_test.cpp LIBS susano_ai)
 susano_add_test(NAME ai_prediction_tests
   SOURCES
     allocation_counter.cpp
+    ball_prediction_test.cpp
     bang_bang_test.cpp
     linear_prediction_test.cpp
     man_to_man_test.cpp
