@@ -3,6 +3,7 @@
 add_library(susano_ai
   ball_prediction.cpp
   bang_bang.cpp
+  interception.cpp
   man_to_man.cpp
   possession.cpp
   team_frame.cpp

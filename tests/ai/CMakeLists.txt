@@ -6,6 +6,7 @@ susano_add_test(NAME ai_prediction_tests
     allocation_counter.cpp
     ball_prediction_test.cpp
     bang_bang_test.cpp
+    interception_test.cpp
     linear_prediction_test.cpp
     man_to_man_test.cpp
     possession_test.cpp
