@@ -17,6 +17,7 @@ add_library(susano_common
   field_geometry.cpp
   field_geometry_proto.cpp
   geometry.cpp
+  number_checks.cpp
   referee_situation.cpp
   trace.cpp
 )

@@ -1,5 +1,5 @@
 // The ER-Force two-phase straight model and the fixed-loss chip model in closed form
-// (PHYSICS.md sections 3-4). Symbols: A_f = acc_slide, A_s = acc_roll, k = k_switch,
+// (docs/physics.md sections 3-4). Symbols: A_f = acc_slide, A_s = acc_roll, k = k_switch,
 // v_stop = stop_speed, g = gravity.
 #include "common/ball_model.h"
 
@@ -10,6 +10,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <utility>
+
+#include "common/number_checks.h"
 
 namespace susano {
 
@@ -25,7 +27,7 @@ constexpr double kMinChipSin2a = 1e-12;
 /// = 0) still end. Real parameter sets give fewer than 10 hops; 0.95 damping about 90.
 constexpr std::size_t kMaxChipHops = 1000;
 
-// ---- presets (PHYSICS.md sections 3 and 4) ----------------------------------------------------
+// ---- presets (docs/physics.md sections 3 and 4) ---------------------------------------------
 
 // ER-Force, real field: framework config/field-properties/field.txt.
 constexpr double kErforceFieldSlide = 2.79;  // [m/s^2]
@@ -67,12 +69,6 @@ double angle_input(double a) {
   return a > 0.0 ? std::min(a, kHalfPi) : 0.0;
 }
 
-bool finite_positive(double x) {
-  return std::isfinite(x) && x > 0.0;
-}
-bool finite_non_negative(double x) {
-  return std::isfinite(x) && x >= 0.0;
-}
 bool unit_factor(double x) {
   return x >= 0.0 && x <= 1.0;
 }
@@ -114,28 +110,33 @@ std::string_view to_string(BallPhase phase) {
 
 namespace ball_presets {
 
-BallModelParams erforce_field() {
+namespace {
+
+/// A preset: its name, straight model and chip model; the rest keeps BallModelParams' defaults.
+BallModelParams preset(std::string_view name, StraightTwoPhaseParams straight,
+                       ChipFixedLossParams chip) {
   BallModelParams p;
-  p.name = "erforce_field";
-  p.straight = {kErforceFieldSlide, kErforceFieldRoll, kErforceFieldSwitch};
-  p.chip = {kErforceFieldChipXy, kErforceFieldChipXy, kErforceFieldChipZ};
+  p.name = std::string(name);
+  p.straight = straight;
+  p.chip = chip;
   return p;
+}
+
+}  // namespace
+
+BallModelParams erforce_field() {
+  return preset(kPresetNames[0], {kErforceFieldSlide, kErforceFieldRoll, kErforceFieldSwitch},
+                {kErforceFieldChipXy, kErforceFieldChipXy, kErforceFieldChipZ});
 }
 
 BallModelParams erforce_sim() {
-  BallModelParams p;
-  p.name = "erforce_sim";
-  p.straight = {kErforceSimSlide, kErforceSimRoll, kErforceSimSwitch};
-  p.chip = {kErforceSimChipXy, kErforceSimChipXy, kErforceSimChipZ};
-  return p;
+  return preset(kPresetNames[1], {kErforceSimSlide, kErforceSimRoll, kErforceSimSwitch},
+                {kErforceSimChipXy, kErforceSimChipXy, kErforceSimChipZ});
 }
 
 BallModelParams tigers() {
-  BallModelParams p;
-  p.name = "tigers";
-  p.straight = {kTigersSlide, kTigersRoll, kTigersSwitch};
-  p.chip = {kTigersChipXyFirst, kTigersChipXyOther, kTigersChipZ};
-  return p;
+  return preset(kPresetNames[2], {kTigersSlide, kTigersRoll, kTigersSwitch},
+                {kTigersChipXyFirst, kTigersChipXyOther, kTigersChipZ});
 }
 
 }  // namespace ball_presets
@@ -153,12 +154,12 @@ std::span<const std::string_view> ball_model_preset_names() {
 
 std::optional<std::string> ball_model_params_problem(const BallModelParams& p) {
   const auto bad = [](const char* field, const char* expected, double value) {
-    return std::string(field) + ": expected " + expected + ", got " + std::to_string(value);
+    return std::string(field) + ": expected " + expected + ", got " + number_text(value);
   };
-  if (!finite_positive(p.straight.acc_slide)) {
+  if (!is_positive(p.straight.acc_slide)) {
     return bad("straight.acc_slide", "a positive deceleration [m/s^2]", p.straight.acc_slide);
   }
-  if (!finite_positive(p.straight.acc_roll)) {
+  if (!is_positive(p.straight.acc_roll)) {
     return bad("straight.acc_roll", "a positive deceleration [m/s^2]", p.straight.acc_roll);
   }
   // k = 0 would mean no rolling phase at all; no measured ball does that, and a rolling-only
@@ -175,13 +176,13 @@ std::optional<std::string> ball_model_params_problem(const BallModelParams& p) {
   if (!unit_factor(p.chip.damping_z)) {
     return bad("chip.damping_z", "a factor in [0, 1]", p.chip.damping_z);
   }
-  if (!finite_non_negative(p.stop_speed)) {
+  if (!is_non_negative(p.stop_speed)) {
     return bad("stop_speed", "a non-negative speed [m/s]", p.stop_speed);
   }
-  if (!finite_non_negative(p.min_hop_height)) {
+  if (!is_non_negative(p.min_hop_height)) {
     return bad("min_hop_height", "a non-negative height [m]", p.min_hop_height);
   }
-  if (!finite_positive(p.gravity)) {
+  if (!is_positive(p.gravity)) {
     return bad("gravity", "a positive acceleration [m/s^2]", p.gravity);
   }
   return std::nullopt;
@@ -210,7 +211,7 @@ Run make_run(const BallModelParams& p, double v0, BallPhase start) {
     run.d_stop = (v0 * v0 - v_stop * v_stop) / (2.0 * a_s);
     return run;
   }
-  // Sliding, then rolling (PHYSICS.md section 3).
+  // Sliding, then rolling (docs/physics.md section 3).
   const double v1 = k * v0;
   if (v1 <= v_stop) {
     // The ball gets down to v_stop while still sliding.

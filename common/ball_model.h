@@ -1,6 +1,6 @@
 // The ball model shared by the simulator (as its truth) and the AI (as its prediction):
-// the ER-Force two-phase straight model and the fixed-loss chip model (PHYSICS.md sections 3-4),
-// as closed-form functions.
+// the ER-Force two-phase straight model and the fixed-loss chip model (docs/physics.md sections
+// 3-4), as closed-form functions.
 #pragma once
 
 #include <optional>
@@ -129,7 +129,7 @@ class BallModel {
   std::optional<double> time_to_distance(double v0, double distance,
                                          BallPhase start = BallPhase::kSliding) const;
   /// Kick speed [m/s] so that a kicked (sliding) ball arrives at `distance` with `arrival_speed`
-  /// (PHYSICS.md section 3: rolling or still sliding on arrival). An arrival speed below
+  /// (docs/physics.md section 3: rolling or still sliding on arrival). An arrival speed below
   /// stop_speed is raised to stop_speed: the ball then stops at `distance`.
   double kick_speed_for(double distance, double arrival_speed) const;
 

@@ -1,16 +1,17 @@
-// Division presets (SSL rules 2026, PHYSICS.md section 1) and point-in-area tests.
+// Division presets (SSL rules 2026, docs/physics.md section 1) and the field's areas.
 #include "common/field_geometry.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
+
+#include "common/number_checks.h"
 
 namespace susano {
 
 namespace {
 
-// Both divisions (SSL rules 2026, PHYSICS.md sections 1 and 2) [m].
+// Both divisions (SSL rules 2026, docs/physics.md sections 1 and 2) [m].
 constexpr double kGoalDepth = 0.18;
 constexpr double kGoalWallThickness = 0.02;
 constexpr double kGoalHeight = 0.16;
@@ -19,30 +20,38 @@ constexpr double kCenterCircleRadius = 0.5;
 constexpr double kBallRadius = 0.0215;    // diameter 43 mm
 constexpr double kMaxRobotRadius = 0.09;  // robots fit a cylinder 0.18 wide
 
-// Division A [m].
-constexpr double kDivAFieldLength = 12.0;
-constexpr double kDivAFieldWidth = 9.0;
-constexpr double kDivABoundaryWidth = 0.3;          // along the touch lines
-constexpr double kDivABoundaryWidthGoalLine = 0.6;  // behind the goal lines
-constexpr double kDivAGoalWidth = 1.8;
-constexpr double kDivADefenseAreaDepth = 1.8;
-constexpr double kDivADefenseAreaWidth = 3.6;
-constexpr double kDivAPenaltyMark = 8.0;  // from the goal centre
-constexpr int kDivARobotsPerTeam = 11;
+/// What differs between the divisions [m] (a count for robots_per_team).
+struct DivisionSizes {
+  double field_length;
+  double field_width;
+  double boundary_width;            // along the touch lines
+  double boundary_width_goal_line;  // behind the goal lines
+  double goal_width;
+  double defense_area_depth;
+  double defense_area_width;
+  double penalty_mark;  // from the goal centre
+  int robots_per_team;
+};
 
-// Division B [m].
-constexpr double kDivBFieldLength = 9.0;
-constexpr double kDivBFieldWidth = 6.0;
-constexpr double kDivBBoundaryWidth = 0.3;  // all round
-constexpr double kDivBGoalWidth = 1.0;
-constexpr double kDivBDefenseAreaDepth = 1.0;
-constexpr double kDivBDefenseAreaWidth = 2.0;
-constexpr double kDivBPenaltyMark = 6.0;  // from the goal centre
-constexpr int kDivBRobotsPerTeam = 6;
+// Division A: 12 x 9, boundary 0.3 along the touch lines and 0.6 behind the goal lines, goal
+// 1.8, defense area 1.8 x 3.6, penalty mark 8 from the goal, 11 robots. Division B: 9 x 6,
+// boundary 0.3 all round, goal 1.0, defense area 1.0 x 2.0, penalty mark 6, 6 robots.
+constexpr DivisionSizes kDivisionA{12.0, 9.0, 0.3, 0.6, 1.8, 1.8, 3.6, 8.0, 11};
+constexpr DivisionSizes kDivisionB{9.0, 6.0, 0.3, 0.3, 1.0, 1.0, 2.0, 6.0, 6};
 
-FieldGeometry common_values(Division division) {
+/// A division's preset: the sizes both share and its own.
+FieldGeometry preset(Division division, const DivisionSizes& d) {
   FieldGeometry g;
   g.division = division;
+  g.field_length = d.field_length;
+  g.field_width = d.field_width;
+  g.boundary_width = d.boundary_width;
+  g.boundary_width_goal_line = d.boundary_width_goal_line;
+  g.goal_width = d.goal_width;
+  g.defense_area_depth = d.defense_area_depth;
+  g.defense_area_width = d.defense_area_width;
+  g.goal_center_to_penalty_mark = d.penalty_mark;
+  g.max_robots_per_team = d.robots_per_team;
   g.goal_depth = kGoalDepth;
   g.goal_height = kGoalHeight;
   g.goal_wall_thickness = kGoalWallThickness;
@@ -63,26 +72,6 @@ constexpr double kPlausibleMaxLineThickness = 0.1;  // rules: 0.01
 constexpr double kPlausibleMaxWallThickness = 0.5;  // rules: 0.02
 constexpr double kPlausibleMaxBallRadius = 0.2;     // rules: 0.0215
 constexpr double kPlausibleMaxRobotRadius = 1.0;    // rules: 0.09
-constexpr int kPlausibleMaxRobotsPerTeam = static_cast<int>(kMaxRobotId) + 1;  // ids 0..15
-
-/// True when `p` is within `margin` (Euclidean) of the rectangle [x0, x1] x [y0, y1], or, for a
-/// negative margin, at least -margin inside it.
-bool in_rectangle(const Vec2& p, double x0, double x1, double y0, double y1, double margin) {
-  if (margin < 0.0) {
-    return p.x() >= x0 - margin && p.x() <= x1 + margin && p.y() >= y0 - margin &&
-           p.y() <= y1 + margin;
-  }
-  const double dx = std::max({x0 - p.x(), 0.0, p.x() - x1});
-  const double dy = std::max({y0 - p.y(), 0.0, p.y() - y1});
-  return dx * dx + dy * dy <= margin * margin;
-}
-
-/// `x` in the shortest form that reads back to it ("50", "0.1").
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
 
 }  // namespace
 
@@ -132,65 +121,44 @@ std::optional<FieldGeometryProblem> field_geometry_problem(const FieldGeometry& 
         (c.hi_name ? std::string(c.hi_name) : number_text(c.hi)) + (c.open_high ? ")" : "]") + " m";
     return FieldGeometryProblem{c.field, expected, c.value};
   }
-  if (g.max_robots_per_team < 1 || g.max_robots_per_team > kPlausibleMaxRobotsPerTeam) {
-    return FieldGeometryProblem{
-        "max_robots_per_team", "a count in [1, " + std::to_string(kPlausibleMaxRobotsPerTeam) + "]",
-        static_cast<double>(g.max_robots_per_team)};
+  if (g.max_robots_per_team < 1 || g.max_robots_per_team > static_cast<int>(kRobotIdsPerTeam)) {
+    return FieldGeometryProblem{"max_robots_per_team",
+                                "a count in [1, " + std::to_string(kRobotIdsPerTeam) + "]",
+                                static_cast<double>(g.max_robots_per_team)};
   }
   return std::nullopt;
 }
 
+std::string to_string(const FieldGeometryProblem& problem) {
+  return problem.field + ": expected " + problem.expected + ", got " + number_text(problem.value);
+}
+
 FieldGeometry FieldGeometry::division_a() {
-  FieldGeometry g = common_values(Division::kA);
-  g.field_length = kDivAFieldLength;
-  g.field_width = kDivAFieldWidth;
-  g.boundary_width = kDivABoundaryWidth;
-  g.boundary_width_goal_line = kDivABoundaryWidthGoalLine;
-  g.goal_width = kDivAGoalWidth;
-  g.defense_area_depth = kDivADefenseAreaDepth;
-  g.defense_area_width = kDivADefenseAreaWidth;
-  g.goal_center_to_penalty_mark = kDivAPenaltyMark;
-  g.max_robots_per_team = kDivARobotsPerTeam;
-  return g;
+  return preset(Division::kA, kDivisionA);
 }
 
 FieldGeometry FieldGeometry::division_b() {
-  FieldGeometry g = common_values(Division::kB);
-  g.field_length = kDivBFieldLength;
-  g.field_width = kDivBFieldWidth;
-  g.boundary_width = kDivBBoundaryWidth;
-  g.boundary_width_goal_line = kDivBBoundaryWidth;
-  g.goal_width = kDivBGoalWidth;
-  g.defense_area_depth = kDivBDefenseAreaDepth;
-  g.defense_area_width = kDivBDefenseAreaWidth;
-  g.goal_center_to_penalty_mark = kDivBPenaltyMark;
-  g.max_robots_per_team = kDivBRobotsPerTeam;
-  return g;
+  return preset(Division::kB, kDivisionB);
 }
 
 FieldGeometry FieldGeometry::for_division(Division division) {
   return division == Division::kA ? division_a() : division_b();
 }
 
-bool FieldGeometry::in_field(const Vec2& p, double margin) const {
-  // Dimensions are between line centres; the lines belong to the field, so the field reaches
-  // the outer edge of each line.
-  const double hl = half_length() + line_thickness / 2.0;
-  const double hw = half_width() + line_thickness / 2.0;
-  return in_rectangle(p, -hl, hl, -hw, hw, margin);
+Rect FieldGeometry::defense_area(int sign) const {
+  const double goal_line = half_length();
+  const double stretch = half_length() - defense_area_depth;
+  const double half = defense_area_width / 2.0;
+  if (sign >= 0) return {Vec2(stretch, -half), Vec2(goal_line, half)};
+  return {Vec2(-goal_line, -half), Vec2(-stretch, half)};
 }
 
-bool FieldGeometry::in_defense_area(int sign, const Vec2& p, double margin) const {
-  // The area runs from the goal line to the penalty stretch (line centres) and its lines belong
-  // to it, as for the field.
-  const double half_line = line_thickness / 2.0;
-  const double s = sign >= 0 ? 1.0 : -1.0;
-  const double goal_side = half_length() + half_line;
-  const double field_side = half_length() - defense_area_depth - half_line;
-  const double hw = defense_area_width / 2.0 + half_line;
-  // Mirror to the positive side so one rectangle serves both goals.
-  const Vec2 q(s * p.x(), p.y());
-  return in_rectangle(q, field_side, goal_side, -hw, hw, margin);
+Rect FieldGeometry::goal(int sign) const {
+  const double goal_line = half_length();
+  const double back = half_length() + goal_depth;
+  const double half = goal_width / 2.0;
+  if (sign >= 0) return {Vec2(goal_line, -half), Vec2(back, half)};
+  return {Vec2(-back, -half), Vec2(-goal_line, half)};
 }
 
 }  // namespace susano

@@ -1,5 +1,5 @@
-// The SSL field as data: Division A and B presets from the rules (PHYSICS.md section 1),
-// derived points and areas, and conversion to and from SSL_GeometryData.
+// The SSL field as data: Division A and B presets from the rules (docs/physics.md section 1),
+// its areas as shapes (field, playing area, defense areas, goals) and the rules' "ball out".
 #pragma once
 
 #include <optional>
@@ -31,7 +31,7 @@ struct FieldGeometry {
   double max_robot_radius = 0.09;
   int max_robots_per_team = 6;  // robots on the field per team (rules)
 
-  /// Division A of the rules: 12 x 9, 11 robots (PHYSICS.md section 1).
+  /// Division A of the rules: 12 x 9, 11 robots (docs/physics.md section 1).
   static FieldGeometry division_a();
   /// Division B of the rules: 9 x 6, 6 robots.
   static FieldGeometry division_b();
@@ -50,14 +50,45 @@ struct FieldGeometry {
   Vec2 penalty_mark(int sign) const {
     return {sign * (half_length() - goal_center_to_penalty_mark), 0.0};
   }
-  /// Inside the field lines (the lines belong to the field, so it reaches their outer edges),
-  /// grown by `margin` [m]: within `margin` (Euclidean, rounded corners) of the field, or for a
-  /// negative margin at least -margin inside it.
-  bool in_field(const Vec2& p, double margin = 0.0) const;
-  /// Inside the defense area on the side of `sign` (>= 0 positive x, < 0 negative x), from the
-  /// goal line to the penalty stretch with its lines, grown by `margin` [m] as for in_field
-  /// (a positive margin also reaches behind the goal line).
-  bool in_defense_area(int sign, const Vec2& p, double margin = 0.0) const;
+  // ---- the field's areas as shapes; `sign` picks a side: >= 0 positive x, < 0 negative x ----
+
+  /// The field as the geometry measures it, between the centres of its lines: field_length x
+  /// field_width around the origin.
+  Rect field_area() const { return Rect::centered(Vec2::Zero(), half_length(), half_width()); }
+  /// The field up to the outer edges of its lines. The lines belong to the field (rules), so this
+  /// is where a point is in the field.
+  Rect field_with_lines() const { return field_area().grown(line_thickness / 2.0); }
+  /// The playing area: the field with its boundary, up to the walls (the carpet).
+  Rect playing_area() const {
+    return Rect::centered(Vec2::Zero(), carpet_half_length(), carpet_half_width());
+  }
+  /// The defense area on the side of `sign`, between the centres of its lines: from the goal line
+  /// to the penalty stretch, defense_area_width wide.
+  Rect defense_area(int sign) const;
+  /// The defense area on the side of `sign` up to the outer edges of its lines, which belong to
+  /// it (a robot touching the line is in the area).
+  Rect defense_area_with_lines(int sign) const {
+    return defense_area(sign).grown(line_thickness / 2.0);
+  }
+  /// The inside of the goal on the side of `sign`: from the goal line's centre to the inner face
+  /// of the back wall, between the inner faces of the side walls (goal_width apart).
+  Rect goal(int sign) const;
+
+  /// Inside the field with its lines (field_with_lines), grown by `margin` [m] as Rect::contains
+  /// grows it (rounded corners; a negative margin shrinks).
+  bool in_field(const Vec2& p, double margin = 0.0) const {
+    return field_with_lines().contains(p, margin);
+  }
+  /// Inside the defense area on the side of `sign` with its lines (defense_area_with_lines),
+  /// grown by `margin` [m] as for in_field (a positive margin also reaches behind the goal line).
+  bool in_defense_area(int sign, const Vec2& p, double margin = 0.0) const {
+    return defense_area_with_lines(sign).contains(p, margin);
+  }
+  /// The ball with its centre at `ball` [m] is out of the field: wholly over the outer edge of
+  /// the field lines (rules: on the line is in), so its centre is more than ball_radius from
+  /// field_with_lines(), also round the corners. The automatic referee and the AI both judge
+  /// "ball out" with this one function.
+  bool ball_out(const Vec2& ball) const { return !field_with_lines().contains(ball, ball_radius); }
 
   bool operator==(const FieldGeometry&) const = default;
 };
@@ -73,5 +104,8 @@ struct FieldGeometryProblem {
 /// (boundary widths may be 0), within plausible bounds that catch unit mix-ups (a field of 1 to
 /// 50 m, a ball under 0.2 m, ...), and consistent (goal and defense area fit the field).
 std::optional<FieldGeometryProblem> field_geometry_problem(const FieldGeometry& geometry);
+
+/// "FIELD: expected EXPECTED, got VALUE", the problem in one line.
+std::string to_string(const FieldGeometryProblem& problem);
 
 }  // namespace susano

@@ -16,8 +16,9 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <sstream>
 #include <utility>
+
+#include "common/number_checks.h"
 
 namespace susano {
 
@@ -36,12 +37,6 @@ constexpr const char* kReceivedBallModelName = "geometry_packet";
 constexpr const char* kFieldPath = "SSL_GeometryData.field.";
 constexpr const char* kStraightPath = "SSL_GeometryData.models.straight_two_phase.";
 constexpr const char* kChipPath = "SSL_GeometryData.models.chip_fixed_loss.";
-
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
 
 /// Metres to whole millimetres; the value must be validated (finite, well inside int32).
 std::int32_t to_mm(double metres) {
@@ -109,9 +104,7 @@ GeometryDataError::GeometryDataError(std::string field, const std::string& messa
 
 SSL_GeometryData to_geometry_data(const FieldGeometry& geometry, const BallModelParams& ball) {
   if (const auto problem = field_geometry_problem(geometry)) {
-    throw std::invalid_argument("to_geometry_data: FieldGeometry." + problem->field +
-                                ": expected " + problem->expected + ", got " +
-                                number_text(problem->value));
+    throw std::invalid_argument("to_geometry_data: FieldGeometry." + to_string(*problem));
   }
   if (const auto problem = ball_model_params_problem(ball)) {
     throw std::invalid_argument("to_geometry_data: ball model '" + ball.name + "': " + *problem);

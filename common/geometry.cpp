@@ -86,6 +86,41 @@ Vec2 Segment::closest_point(const Vec2& p) const {
   return point_at(std::clamp(project(p, a, d), 0.0, 1.0));
 }
 
+Rect Rect::centered(const Vec2& center, double half_x, double half_y) {
+  return {Vec2(center.x() - half_x, center.y() - half_y),
+          Vec2(center.x() + half_x, center.y() + half_y)};
+}
+
+Rect Rect::grown(double margin) const {
+  return {Vec2(min.x() - margin, min.y() - margin), Vec2(max.x() + margin, max.y() + margin)};
+}
+
+bool Rect::contains(const Vec2& p, double margin) const {
+  // Every comparison is written so that NaN fails.
+  if (margin <= 0.0) {
+    return p.x() >= min.x() - margin && p.x() <= max.x() + margin && p.y() >= min.y() - margin &&
+           p.y() <= max.y() + margin;
+  }
+  const double dx = std::max({min.x() - p.x(), 0.0, p.x() - max.x()});
+  const double dy = std::max({min.y() - p.y(), 0.0, p.y() - max.y()});
+  return dx * dx + dy * dy <= margin * margin;
+}
+
+double Rect::signed_distance(const Vec2& p) const {
+  const double dx = std::max(min.x() - p.x(), p.x() - max.x());
+  const double dy = std::max(min.y() - p.y(), p.y() - max.y());
+  if (dx <= 0.0 && dy <= 0.0) return std::max(dx, dy);
+  return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+}
+
+Vec2 Rect::clamp_inside(const Vec2& p, double margin) const {
+  const auto clamp_axis = [](double v, double lo, double hi) {
+    return lo <= hi ? std::clamp(v, lo, hi) : (lo + hi) / 2.0;
+  };
+  return {clamp_axis(p.x(), min.x() + margin, max.x() - margin),
+          clamp_axis(p.y(), min.y() + margin, max.y() - margin)};
+}
+
 double point_segment_distance(const Vec2& p, const Segment& s) {
   return s.distance_to(p);
 }

@@ -77,6 +77,33 @@ struct Circle {
   bool contains(const Vec2& p) const { return (p - center).squaredNorm() <= radius * radius; }
 };
 
+/// An axis-aligned rectangle [min.x, max.x] x [min.y, max.y] (or the area it bounds), edges
+/// included: the field, its playing area, defense areas and goals are Rects.
+struct Rect {
+  Vec2 min = Vec2::Zero();  // [m] corner with the smallest coordinates
+  Vec2 max = Vec2::Zero();  // [m] corner with the largest coordinates
+
+  /// The rectangle centred on `center` with half extents `half_x` and `half_y` [m].
+  static Rect centered(const Vec2& center, double half_x, double half_y);
+  /// The centre [m].
+  Vec2 center() const { return (min + max) / 2.0; }
+  /// The rectangle moved outwards by `margin` [m] on every side (square corners); a negative
+  /// margin moves the sides inwards.
+  Rect grown(double margin) const;
+  /// True when `p` is inside or on the edge of the rectangle grown by `margin` [m]: for a
+  /// positive margin within `margin` of it (Euclidean, so the corners are rounded), for a
+  /// negative margin at least -margin inside it; that is, signed_distance(p) <= margin. False
+  /// for a NaN point.
+  bool contains(const Vec2& p, double margin = 0.0) const;
+  /// Signed distance [m] from `p` to the rectangle: outside the Euclidean distance to it
+  /// (positive), inside minus the distance to the nearest side (negative or 0).
+  double signed_distance(const Vec2& p) const;
+  /// The point of the rectangle shrunk by `margin` [m] (grown for a negative margin) closest to
+  /// `p`: its coordinates clamped. Along an axis on which the shrunk rectangle is empty, the
+  /// centre's coordinate.
+  Vec2 clamp_inside(const Vec2& p, double margin = 0.0) const;
+};
+
 /// Zero, one or two intersection points, ordered along the line, segment or ray they lie on.
 /// Iterable with range-for; no allocation.
 struct Intersections {

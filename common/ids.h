@@ -39,6 +39,15 @@ struct RobotId {
 
 /// The largest robot pattern id SSL-Vision reports.
 inline constexpr std::uint32_t kMaxRobotId = 15;
+/// How many robot ids a team has (0..kMaxRobotId): the size of every per-id table.
+inline constexpr std::uint32_t kRobotIdsPerTeam = kMaxRobotId + 1;
+/// How many robots both teams can have: the size of a table over every robot of a match.
+inline constexpr std::uint32_t kRobotSlots = 2 * kRobotIdsPerTeam;
+
+/// A robot's index in a table of kRobotSlots (blue's ids first); `id.id` must be a valid id.
+constexpr std::uint32_t robot_slot(RobotId id) {
+  return static_cast<std::uint32_t>(id.team) * kRobotIdsPerTeam + id.id;
+}
 
 /// SSL divisions; geometry presets exist for both.
 enum class Division : std::uint8_t { kA, kB };

@@ -9,8 +9,8 @@ namespace susano {
 
 /// Positions of the four wheels around the centre, measured clockwise from the robot's forward
 /// axis [rad] as in the simulation protocol (grSim's 60, 135, 225, 300 degrees read this way).
-/// Defaults: ER-Force gen 2020, 35 degrees from the front and 45 from the rear (PHYSICS.md section
-/// 6).
+/// Defaults: ER-Force gen 2020, 35 degrees from the front and 45 from the rear (docs/physics.md
+/// section 6).
 struct RobotWheelAngles {
   double front_right = 35.0 * std::numbers::pi / 180.0;  // [rad]
   double back_right = 135.0 * std::numbers::pi / 180.0;  // [rad]
@@ -28,7 +28,7 @@ struct RobotLimits {
   double vel_angular_max = 10.0;          // [rad/s]
 };
 
-/// One robot's physical specification. Defaults follow PHYSICS.md section 6 (TIGERs simulation
+/// One robot's physical specification. Defaults follow docs/physics.md section 6 (TIGERs simulation
 /// geometry and mass, the rules' kick limit).
 struct RobotSpecs {
   double radius = 0.09;                // [m] hull radius

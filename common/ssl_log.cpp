@@ -125,17 +125,17 @@ SslLogError::SslLogError(const std::filesystem::path& path, std::optional<std::u
                          const std::string& problem)
     : std::runtime_error(format_error(path, offset, problem)), path_(path), offset_(offset) {}
 
-// ---- Writer ----
-
-void SslLogWriter::FileCloser::operator()(std::FILE* file) const {
+void SslLogFileCloser::operator()(std::FILE* file) const {
   std::fclose(file);
 }
+
+// ---- Writer ----
 
 SslLogWriter::SslLogWriter(const std::filesystem::path& path) {
   open(path);
 }
 
-SslLogWriter::~SslLogWriter() = default;  // the FileCloser closes; errors cannot be reported
+SslLogWriter::~SslLogWriter() = default;  // the SslLogFileCloser closes; errors cannot be reported
 
 void SslLogWriter::open(const std::filesystem::path& path) {
   file_.reset();
@@ -221,10 +221,6 @@ void SslLogWriter::close() {
 }
 
 // ---- Reader ----
-
-void SslLogReader::FileCloser::operator()(std::FILE* file) const {
-  std::fclose(file);
-}
 
 SslLogReader::SslLogReader(const std::filesystem::path& path) {
   open(path);

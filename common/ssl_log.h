@@ -70,6 +70,11 @@ class SslLogError : public std::runtime_error {
   std::optional<std::uint64_t> offset_;
 };
 
+/// Closes a log file's stream (the writer's and the reader's std::unique_ptr deleter).
+struct SslLogFileCloser {
+  void operator()(std::FILE* file) const;
+};
+
 /// Writes a log file: the header on open, then one message per write(). Errors throw SslLogError.
 class SslLogWriter {
  public:
@@ -103,14 +108,10 @@ class SslLogWriter {
   std::uint64_t offset() const { return offset_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* file) const;
-  };
-
   void write_bytes(const void* data, std::size_t size);
   void require_open() const;
 
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  std::unique_ptr<std::FILE, SslLogFileCloser> file_;
   std::filesystem::path path_;
   std::uint64_t offset_ = 0;
 };
@@ -139,16 +140,12 @@ class SslLogReader {
   std::uint64_t offset() const { return offset_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* file) const;
-  };
-
   // Reads up to `size` bytes; fewer only at the end of the file. Throws on a read error.
   std::size_t read_bytes(void* data, std::size_t size);
   // Closes the reader and throws an error about the byte at `offset`.
   [[noreturn]] void fail(std::uint64_t offset, const std::string& problem);
 
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  std::unique_ptr<std::FILE, SslLogFileCloser> file_;
   std::filesystem::path path_;
   std::uint64_t offset_ = 0;
 };

@@ -20,7 +20,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // The largest count a reader accepts before field_geometry_problem judges it.
-constexpr int kMaxRobotsPerTeamLimit = static_cast<int>(kMaxRobotId) + 1;
 
 // The double members of FieldGeometry by their JSON names (all lengths in metres).
 // The double members of FieldGeometry by their JSON names (all lengths in metres). A member
@@ -330,7 +329,7 @@ FieldGeometry read_field(const Json& v, const std::string& path) {
   }
   if (const Json* n = find(v, "max_robots_per_team")) {
     field.max_robots_per_team = static_cast<int>(
-        read_unsigned(*n, join(path, "max_robots_per_team"), kMaxRobotsPerTeamLimit));
+        read_unsigned(*n, join(path, "max_robots_per_team"), static_cast<int>(kRobotIdsPerTeam)));
   }
   // Sizes must be plausible and consistent (the same check as for geometry packets).
   if (const auto problem = field_geometry_problem(field)) {

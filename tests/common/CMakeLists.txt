@@ -5,6 +5,8 @@ susano_add_test(NAME common_tests
     field_geometry_proto_test.cpp
     field_geometry_test.cpp
     geometry_test.cpp
+    number_checks_test.cpp
+    referee_situation_test.cpp
   LIBS susano_common)
 susano_add_test(NAME trace_tests SOURCES trace_test.cpp LIBS susano_common)
 

@@ -1,5 +1,5 @@
-// Tests of common/ball_model against hand-computed values (PHYSICS.md sections 3-4) and against
-// itself (inverse functions, continuity), plus the guards against bad input.
+// Tests of common/ball_model against hand-computed values (docs/physics.md sections 3-4) and
+// against itself (inverse functions, continuity), plus the guards against bad input.
 #include "common/ball_model.h"
 
 #include <cmath>
@@ -382,7 +382,7 @@ TEST(ChipModel, FirstTouchdownAt45DegreesIsVSquaredOverG) {
 
 TEST(ChipModel, SpeedForDistance) {
   const BallModel m;
-  // ER-Force's 3 m chip limit: sqrt(3 * 9.81) = sqrt(29.43) = 5.424942396 (PHYSICS.md: 5.42)
+  // ER-Force's 3 m chip limit: sqrt(3 * 9.81) = sqrt(29.43) = 5.424942396 (docs/physics.md: 5.42)
   EXPECT_NEAR(m.chip_speed_for(3.0, kDeg45), 5.424942396, kTol);
   for (const double d : {0.5, 1.0, 2.5}) {
     for (const double a : {0.3, kDeg45, 1.1}) {

@@ -1,4 +1,5 @@
-// Tests of common/field_geometry: the division presets of PHYSICS.md section 1 and the area tests.
+// Tests of common/field_geometry: the division presets of docs/physics.md section 1, the areas
+// as shapes and the rules' "ball out".
 #include "common/field_geometry.h"
 
 #include <cmath>
@@ -20,8 +21,8 @@ TEST(FieldGeometryPresets, DivisionA) {
   EXPECT_DOUBLE_EQ(g.goal_width, 1.8);
   EXPECT_DOUBLE_EQ(g.goal_center_to_penalty_mark, 8.0);
   EXPECT_EQ(g.max_robots_per_team, 11);
-  // Inside the walls from the boundary widths. (PHYSICS.md's carpet row says 13.4 x 10.4,
-  // which does not follow from its boundary row; the boundary widths are what the walls use.)
+  // Inside the walls from the boundary widths (12 + 2 x 0.6 by 9 + 2 x 0.3; docs/physics.md
+  // section 1).
   EXPECT_DOUBLE_EQ(2.0 * g.carpet_half_length(), 13.2);  // 12 + 2 * 0.6
   EXPECT_DOUBLE_EQ(2.0 * g.carpet_half_width(), 9.6);    // 9 + 2 * 0.3
 }
@@ -99,6 +100,64 @@ TEST(FieldGeometryAreas, DefenseArea) {
   EXPECT_TRUE(g.in_defense_area(1, {3.495 - 0.11, 1.005 + 0.16}, 0.2));   // hypot = 0.194
   EXPECT_TRUE(g.in_defense_area(1, {4.0, 0.0}, -0.4));
   EXPECT_FALSE(g.in_defense_area(1, {3.7, 0.0}, -0.4));
+}
+
+TEST(FieldGeometryShapes, FieldPlayingAreaDefenseAreasAndGoals) {
+  const FieldGeometry g = FieldGeometry::division_a();  // 12 x 9, boundary 0.3 / 0.6, lines 0.01
+  EXPECT_EQ(g.field_area().min, Vec2(-6.0, -4.5));
+  EXPECT_EQ(g.field_area().max, Vec2(6.0, 4.5));
+  EXPECT_DOUBLE_EQ(g.field_with_lines().max.x(), 6.005);
+  EXPECT_DOUBLE_EQ(g.field_with_lines().min.y(), -4.505);
+  EXPECT_EQ(g.playing_area().max, Vec2(6.6, 4.8));
+  EXPECT_EQ(g.playing_area().min, Vec2(-6.6, -4.8));
+  // Defense areas by sign, 1.8 deep and 3.6 wide, from the goal line.
+  EXPECT_EQ(g.defense_area(1).min, Vec2(4.2, -1.8));
+  EXPECT_EQ(g.defense_area(1).max, Vec2(6.0, 1.8));
+  EXPECT_EQ(g.defense_area(-1).min, Vec2(-6.0, -1.8));
+  EXPECT_EQ(g.defense_area(-1).max, Vec2(-4.2, 1.8));
+  EXPECT_DOUBLE_EQ(g.defense_area_with_lines(-1).max.x(), -4.195);
+  EXPECT_DOUBLE_EQ(g.defense_area_with_lines(-1).max.y(), 1.805);
+  // Goals: from the goal line 0.18 back, 1.8 wide.
+  EXPECT_EQ(g.goal(1).min, Vec2(6.0, -0.9));
+  EXPECT_DOUBLE_EQ(g.goal(1).max.x(), 6.18);
+  EXPECT_DOUBLE_EQ(g.goal(-1).min.x(), -6.18);
+  EXPECT_EQ(g.goal(-1).max, Vec2(-6.0, 0.9));
+  // The convenience tests are the shapes' own.
+  for (const Vec2& p : {Vec2(6.004, 0.0), Vec2(-6.006, 4.0), Vec2(4.19, 1.0), Vec2(-5.0, 1.81)}) {
+    EXPECT_EQ(g.in_field(p), g.field_with_lines().contains(p));
+    for (const int sign : {-1, 1}) {
+      EXPECT_EQ(g.in_defense_area(sign, p, 0.2), g.defense_area_with_lines(sign).contains(p, 0.2));
+    }
+  }
+}
+
+TEST(FieldGeometryBallOut, WhollyOverTheOuterEdgeOfTheLines) {
+  const FieldGeometry g = FieldGeometry::division_b();  // lines' outer edges at 4.505, 3.005
+  const double r = g.ball_radius;                       // 0.0215
+  EXPECT_FALSE(g.ball_out({0.0, 0.0}));
+  // Along a line: out once the centre is more than a ball radius past the outer edge.
+  EXPECT_FALSE(g.ball_out({4.505 + r, 0.0}));
+  EXPECT_TRUE(g.ball_out({4.505 + r + 1e-6, 0.0}));
+  EXPECT_FALSE(g.ball_out({1.0, -(3.005 + r - 1e-6)}));
+  EXPECT_TRUE(g.ball_out({1.0, -(3.005 + r + 1e-6)}));
+}
+
+TEST(FieldGeometryBallOut, CornerIsRounded) {
+  // The corner case that the referee and the AI once judged differently. A ball whose centre is
+  // 0.8 ball radii beyond both the goal line and the touch line is 1.13 radii from the lines'
+  // corner: it touches neither line, so it is out, though a square box grown by a ball radius
+  // would still hold it. At 0.6 radii beyond both it is 0.85 radii from the corner: it still
+  // touches the corner of the lines, so it is in.
+  const FieldGeometry g = FieldGeometry::division_b();
+  const Vec2 corner = g.field_with_lines().max;  // (4.505, 3.005)
+  const double r = g.ball_radius;
+  EXPECT_TRUE(g.ball_out(corner + Vec2(0.8 * r, 0.8 * r)));
+  EXPECT_FALSE(g.ball_out(corner + Vec2(0.6 * r, 0.6 * r)));
+  for (const Vec2& s : {Vec2(1, 1), Vec2(-1, 1), Vec2(1, -1), Vec2(-1, -1)}) {
+    const Vec2 mirrored = corner.cwiseProduct(s);
+    EXPECT_TRUE(g.ball_out(mirrored + 0.8 * r * s));
+    EXPECT_FALSE(g.ball_out(mirrored + 0.6 * r * s));
+  }
 }
 
 TEST(FieldGeometryProblems, PresetsAreValid) {

@@ -115,6 +115,59 @@ TEST(CircleTest, Contains) {
   EXPECT_FALSE(c.contains({kNaN, 1.0}));
 }
 
+TEST(RectTest, CenteredGrownAndCentre) {
+  const Rect r = Rect::centered({1.0, -1.0}, 2.0, 0.5);
+  EXPECT_EQ(r.min, Vec2(-1.0, -1.5));
+  EXPECT_EQ(r.max, Vec2(3.0, -0.5));
+  EXPECT_EQ(r.center(), Vec2(1.0, -1.0));
+  const Rect g = r.grown(0.5);
+  EXPECT_EQ(g.min, Vec2(-1.5, -2.0));
+  EXPECT_EQ(g.max, Vec2(3.5, 0.0));
+  EXPECT_EQ(r.grown(-0.25).max, Vec2(2.75, -0.75));
+}
+
+TEST(RectTest, ContainsWithMargins) {
+  const Rect r{{0.0, 0.0}, {4.0, 2.0}};
+  EXPECT_TRUE(r.contains({2.0, 1.0}));
+  EXPECT_TRUE(r.contains({4.0, 2.0}));  // edges belong to it
+  EXPECT_FALSE(r.contains({4.0 + 1e-12, 1.0}));
+  // A positive margin grows it with rounded corners: within 0.5 of the corner (4, 2).
+  EXPECT_TRUE(r.contains({4.3, 2.3}, 0.5));   // 0.424 from the corner
+  EXPECT_FALSE(r.contains({4.4, 2.4}, 0.5));  // 0.566 from the corner
+  EXPECT_TRUE(r.contains({4.5, 1.0}, 0.5));   // straight out from a side
+  // A negative margin: at least that far inside.
+  EXPECT_TRUE(r.contains({1.0, 1.0}, -0.5));
+  EXPECT_FALSE(r.contains({0.4, 1.0}, -0.5));
+  EXPECT_FALSE(r.contains({kNaN, 1.0}));
+  EXPECT_FALSE(r.contains({kNaN, 1.0}, 0.5));
+}
+
+TEST(RectTest, SignedDistanceIsNegativeInside) {
+  const Rect r{{0.0, 0.0}, {4.0, 2.0}};
+  EXPECT_DOUBLE_EQ(r.signed_distance({2.0, 1.0}), -1.0);  // nearest side y = 0 or y = 2
+  EXPECT_DOUBLE_EQ(r.signed_distance({3.5, 1.0}), -0.5);
+  EXPECT_DOUBLE_EQ(r.signed_distance({4.0, 1.0}), 0.0);
+  EXPECT_DOUBLE_EQ(r.signed_distance({5.0, 1.0}), 1.0);
+  EXPECT_DOUBLE_EQ(r.signed_distance({7.0, 6.0}), 5.0);  // hypot(3, 4) from the corner
+  // contains(p, m) is signed_distance(p) <= m.
+  for (const Vec2& p : {Vec2(4.3, 2.3), Vec2(4.4, 2.4), Vec2(0.4, 1.0), Vec2(-0.2, -0.1)}) {
+    for (const double m : {-0.5, 0.0, 0.5}) {
+      EXPECT_EQ(r.contains(p, m), r.signed_distance(p) <= m) << p.transpose() << " " << m;
+    }
+  }
+}
+
+TEST(RectTest, ClampInside) {
+  const Rect r{{0.0, 0.0}, {4.0, 2.0}};
+  EXPECT_EQ(r.clamp_inside({5.0, -1.0}), Vec2(4.0, 0.0));
+  EXPECT_EQ(r.clamp_inside({1.0, 1.0}), Vec2(1.0, 1.0));
+  EXPECT_EQ(r.clamp_inside({5.0, 3.0}, 0.5), Vec2(3.5, 1.5));
+  EXPECT_EQ(r.clamp_inside({5.0, 3.0}, -0.5), Vec2(4.5, 2.5));
+  // Shrunk to nothing along y (and x): the centre's coordinate.
+  EXPECT_EQ(r.clamp_inside({5.0, 3.0}, 1.5), Vec2(2.5, 1.0));
+  EXPECT_EQ(r.clamp_inside({5.0, 3.0}, 3.0), Vec2(2.0, 1.0));
+}
+
 TEST(SegmentIntersection, Crossing) {
   const auto p = segment_intersection({{0.0, 0.0}, {2.0, 2.0}}, {{0.0, 2.0}, {2.0, 0.0}});
   ASSERT_TRUE(p);
