@@ -28,28 +28,29 @@ Eigen::Vector3d to_camera_frame(const Camera& camera, const Eigen::Vector3d& p) 
   return {d.x(), -d.y(), -d.z()};
 }
 
-Camera make_camera(std::uint32_t id, const FieldRect& share, double overlap,
-                   const FieldRect& carpet, const CameraLayout& layout) {
+Camera make_camera(std::uint32_t id, const Rect& share, double overlap, const Rect& carpet,
+                   const CameraLayout& layout) {
   Camera camera;
   camera.id = id;
-  camera.position = {(share.x_min + share.x_max) / 2.0, (share.y_min + share.y_max) / 2.0,
+  camera.position = {(share.min.x() + share.max.x()) / 2.0, (share.min.y() + share.max.y()) / 2.0,
                      layout.height};
   // Grow the share by half the overlap at every inner border (not beyond the carpet's edge).
   const double half = overlap / 2.0;
-  camera.region.x_min = share.x_min > carpet.x_min ? share.x_min - half : share.x_min;
-  camera.region.x_max = share.x_max < carpet.x_max ? share.x_max + half : share.x_max;
-  camera.region.y_min = share.y_min > carpet.y_min ? share.y_min - half : share.y_min;
-  camera.region.y_max = share.y_max < carpet.y_max ? share.y_max + half : share.y_max;
+  Rect& region = camera.region;
+  region.min.x() = share.min.x() > carpet.min.x() ? share.min.x() - half : share.min.x();
+  region.max.x() = share.max.x() < carpet.max.x() ? share.max.x() + half : share.max.x();
+  region.min.y() = share.min.y() > carpet.min.y() ? share.min.y() - half : share.min.y();
+  region.max.y() = share.max.y() < carpet.max.y() ? share.max.y() + half : share.max.y();
   camera.image_width = layout.image_width;
   camera.image_height = layout.image_height;
   camera.principal_point = {layout.image_width / 2.0, layout.image_height / 2.0};
   // The region seen at fit_height must fit the image: f * extent / depth <= image size, on both
   // axes and on both sides of the camera.
   const double depth = layout.height - layout.fit_height;
-  const double reach_x = std::max(camera.position.x() - camera.region.x_min,
-                                  camera.region.x_max - camera.position.x());
-  const double reach_y = std::max(camera.position.y() - camera.region.y_min,
-                                  camera.region.y_max - camera.position.y());
+  const double reach_x =
+      std::max(camera.position.x() - region.min.x(), region.max.x() - camera.position.x());
+  const double reach_y =
+      std::max(camera.position.y() - region.min.y(), region.max.y() - camera.position.y());
   camera.focal_length = std::min(camera.principal_point.x() * depth / reach_x,
                                  camera.principal_point.y() * depth / reach_y);
   return camera;
@@ -104,20 +105,24 @@ std::vector<Camera> default_cameras(const FieldGeometry& field, Division divisio
   if (layout.image_width == 0 || layout.image_height == 0) {
     throw std::invalid_argument("camera layout: image width and height must be positive");
   }
-  const double hx = field.carpet_half_length();
-  const double hy = field.carpet_half_width();
-  const FieldRect carpet{-hx, hx, -hy, hy};
+  const Rect carpet = field.playing_area();
+  const double hx = carpet.max.x();
+  const double hy = carpet.max.y();
+  // A share of the carpet from (x0, y0) to (x1, y1).
+  const auto share = [](double x0, double y0, double x1, double y1) {
+    return Rect{Vec2(x0, y0), Vec2(x1, y1)};
+  };
   std::vector<Camera> cameras;
   if (division == Division::kA) {
     // Quadrants; ids: +1 for positive x, +2 for positive y (as the ER-Force simulator numbers
     // them).
-    const FieldRect shares[] = {
-        {-hx, 0.0, -hy, 0.0}, {0.0, hx, -hy, 0.0}, {-hx, 0.0, 0.0, hy}, {0.0, hx, 0.0, hy}};
+    const Rect shares[] = {share(-hx, -hy, 0.0, 0.0), share(0.0, -hy, hx, 0.0),
+                           share(-hx, 0.0, 0.0, hy), share(0.0, 0.0, hx, hy)};
     for (std::uint32_t id = 0; id < 4; ++id) {
       cameras.push_back(make_camera(id, shares[id], layout.overlap, carpet, layout));
     }
   } else {
-    const FieldRect shares[] = {{-hx, 0.0, -hy, hy}, {0.0, hx, -hy, hy}};
+    const Rect shares[] = {share(-hx, -hy, 0.0, hy), share(0.0, -hy, hx, hy)};
     for (std::uint32_t id = 0; id < 2; ++id) {
       cameras.push_back(make_camera(id, shares[id], layout.overlap, carpet, layout));
     }
@@ -132,10 +137,9 @@ std::optional<std::string> camera_problem(const Camera& camera) {
     message << "position must be finite with a positive height";
     return message.str();
   }
-  const FieldRect& r = camera.region;
-  if (!std::isfinite(r.x_min) || !std::isfinite(r.x_max) || !std::isfinite(r.y_min) ||
-      !std::isfinite(r.y_max) || r.x_min >= r.x_max || r.y_min >= r.y_max) {
-    message << "region must be finite and non-empty (x_min < x_max, y_min < y_max)";
+  const Rect& r = camera.region;
+  if (!is_finite(r.min) || !is_finite(r.max) || r.min.x() >= r.max.x() || r.min.y() >= r.max.y()) {
+    message << "region must be finite and non-empty (min.x < max.x, min.y < max.y)";
     return message.str();
   }
   if (!std::isfinite(camera.focal_length) || camera.focal_length <= 0.0) {

@@ -17,19 +17,6 @@
 
 namespace susano::sim {
 
-/// An axis-aligned rectangle in the field frame [m].
-struct FieldRect {
-  double x_min = 0.0;  // [m]
-  double x_max = 0.0;  // [m]
-  double y_min = 0.0;  // [m]
-  double y_max = 0.0;  // [m]
-
-  /// True when `p` [m] lies inside or on the edge.
-  bool contains(const Vec2& p) const {
-    return p.x() >= x_min && p.x() <= x_max && p.y() >= y_min && p.y() <= y_max;
-  }
-};
-
 /// One ceiling camera looking straight down, with an ideal pinhole lens (no distortion).
 /// Image axes: pixel x grows with field x, pixel y grows towards negative field y (the image's
 /// top row sees the field's +y side), as a camera mounted with its top towards +y would.
@@ -37,8 +24,8 @@ struct Camera {
   std::uint32_t id = 0;  // camera_id in detection frames and calibration
   /// [m] the centre of projection: x, y in the field frame and height above the carpet.
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  /// [m] objects whose (x, y) lie in this rectangle are reported by this camera.
-  FieldRect region;
+  /// [m] objects whose (x, y) lie in this rectangle (edges included) are reported by this camera.
+  Rect region;
   double focal_length = 0.0;            // [pixel]
   Vec2 principal_point = Vec2::Zero();  // [pixel] image of the optical axis
   std::uint32_t image_width = 0;        // [pixel]
@@ -58,7 +45,7 @@ struct Camera {
 struct CameraLayout {
   /// [m] width of the strip along each border between two cameras' regions that both see.
   double overlap = 0.3;
-  double height = 4.0;  // [m] cameras hang this high above the carpet (PHYSICS.md: 4-6 m)
+  double height = 4.0;  // [m] cameras hang this high (league: 4-6 m, docs/physics.md section 7)
   /// [pixel] image size of a 5-megapixel machine-vision camera as used in the league.
   std::uint32_t image_width = 2448;
   std::uint32_t image_height = 2048;

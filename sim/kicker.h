@@ -13,7 +13,7 @@ namespace susano::sim {
 class Ball;
 class Robot;
 
-/// The kicker's parameters (docs/physics.md, "Kicker").
+/// The kicker's parameters (docs/physics.md section 6).
 struct KickerParams {
   double recharge_time = 0.1;  // [s] after a kick before the next
   /// The ball counts as touching the front while the gap between them is at most this [m]

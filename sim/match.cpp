@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/geometry.h"
+#include "common/number_checks.h"
 #include "sim/camera.h"
 
 namespace susano::sim {
@@ -20,7 +22,6 @@ constexpr double kKeeperStartDepth = 0.15;
 // half, and this far inside the touch line.
 constexpr double kReentryFromHalfway = 0.5;
 constexpr double kReentryInsideTouchLine = 0.15;
-constexpr double kPi = 3.14159265358979323846;
 
 void fold_hash(std::uint64_t& hash, std::uint64_t value) {
   constexpr std::uint64_t kMix = 0x9e3779b97f4a7c15ull;
@@ -40,11 +41,9 @@ MatchConfig MatchConfig::for_division(Division division) {
 std::optional<std::string> MatchConfig::validate() const {
   if (auto problem = sim.validate()) return problem;
   if (steps_per_tick < 1) return std::string("steps_per_tick must be at least 1");
-  if (!std::isfinite(duration) || duration <= 0.0) {
-    return std::string("duration must be positive and finite");
-  }
-  if (robots_per_team > static_cast<int>(kMaxRobotId) + 1 || robots_per_team < -1) {
-    return "robots_per_team must be between 0 and " + std::to_string(kMaxRobotId + 1);
+  if (auto problem = positive_problem("duration", duration)) return problem;
+  if (robots_per_team > static_cast<int>(kRobotIdsPerTeam) || robots_per_team < -1) {
+    return "robots_per_team must be between 0 and " + std::to_string(kRobotIdsPerTeam);
   }
   return std::nullopt;
 }
@@ -80,7 +79,7 @@ void Match::handle_robots() {
       t.id = r.id;
       t.x = -r.position.x();
       t.y = -r.position.y();
-      t.orientation = std::remainder(r.orientation + kPi, 2.0 * kPi);
+      t.orientation = normalize_angle(r.orientation + kPi);
       if (auto error = simulator_.teleport_robot(t)) command_errors_.push_back(error->message);
     }
   }
@@ -139,7 +138,7 @@ void Match::place_robots_for_kickoff() {
       RobotTeleport t;
       t.id = {team, id};
       t.present = true;
-      t.orientation = side > 0 ? 3.14159265358979 : 0.0;
+      t.orientation = side > 0 ? kPi : 0.0;
       if (id == keeper) {
         t.x = side * (g.half_length() - kKeeperStartDepth);
         t.y = 0.0;
@@ -237,9 +236,16 @@ bool Match::tick() {
   update_summary();
   const bool new_command = last_command_counter_ != referee_.message().command_counter();
   last_command_counter_ = referee_.message().command_counter();
-  const MatchTick tick{
-      t,          simulator_,    tick_events_,    referee_.message(), referee_.new_game_events(),
-      delivered_.packets(), blue_command_, yellow_command_, command_errors_,    new_command};
+  const MatchTick tick{t,
+                       simulator_,
+                       tick_events_,
+                       referee_.message(),
+                       referee_.new_game_events(),
+                       delivered_.packets(),
+                       blue_command_,
+                       yellow_command_,
+                       command_errors_,
+                       new_command};
   for (MatchObserver* observer : observers_) observer->on_tick(tick);
 
   if (finished() && !ended_) {

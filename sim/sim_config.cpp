@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "common/number_checks.h"
+
 namespace susano::sim {
 
 SimConfig SimConfig::for_division(Division division) {
@@ -13,20 +15,9 @@ SimConfig SimConfig::for_division(Division division) {
 
 namespace {
 
-// "name must be positive and finite, got value" when value is not.
-std::optional<std::string> positive(const char* name, double value) {
-  if (std::isfinite(value) && value > 0.0) return std::nullopt;
-  return std::string(name) + " must be positive and finite, got " + std::to_string(value);
-}
-
-std::optional<std::string> non_negative(const char* name, double value) {
-  if (std::isfinite(value) && value >= 0.0) return std::nullopt;
-  return std::string(name) + " must be non-negative and finite, got " + std::to_string(value);
-}
-
 std::optional<std::string> fraction(const char* name, double value) {
   if (std::isfinite(value) && value >= 0.0 && value <= 1.0) return std::nullopt;
-  return std::string(name) + " must be between 0 and 1, got " + std::to_string(value);
+  return std::string(name) + " must be between 0 and 1, got " + number_text(value);
 }
 
 std::optional<std::string> check_specs(const RobotSpecs& s) {
@@ -40,10 +31,10 @@ std::optional<std::string> check_specs(const RobotSpecs& s) {
                                     {"acc_brake_angular_max", s.limits.acc_brake_angular_max},
                                     {"vel_absolute_max", s.limits.vel_absolute_max},
                                     {"vel_angular_max", s.limits.vel_angular_max}}) {
-    if (auto p = positive(name, value)) return p;
+    if (auto p = positive_problem(name, value)) return p;
   }
-  if (auto p = non_negative("max_linear_kick_speed", s.max_linear_kick_speed)) return p;
-  if (auto p = non_negative("max_chip_kick_speed", s.max_chip_kick_speed)) return p;
+  if (auto p = non_negative_problem("max_linear_kick_speed", s.max_linear_kick_speed)) return p;
+  if (auto p = non_negative_problem("max_chip_kick_speed", s.max_chip_kick_speed)) return p;
   if (s.center_to_dribbler >= s.radius) {
     return std::string("center_to_dribbler must be smaller than the robot radius");
   }
@@ -53,12 +44,12 @@ std::optional<std::string> check_specs(const RobotSpecs& s) {
 }  // namespace
 
 std::optional<std::string> SimConfig::validate() const {
-  if (auto p = positive("dt", dt)) return p;
+  if (auto p = positive_problem("dt", dt)) return p;
   if (velocity_iterations < 1 || position_iterations < 1) {
     return std::string("solver iterations must be at least 1");
   }
-  if (auto p = positive("ball_mass", ball_mass)) return p;
-  if (auto p = positive("ball_radius", ball_radius)) return p;
+  if (auto p = positive_problem("ball_mass", ball_mass)) return p;
+  if (auto p = positive_problem("ball_radius", ball_radius)) return p;
   if (auto p = ball_model_params_problem(ball_model)) return "ball model: " + *p;
   for (const RobotSpecs& specs : robot_specs) {
     if (auto p = check_specs(specs)) return p;
@@ -74,22 +65,13 @@ std::optional<std::string> SimConfig::validate() const {
         {"robot_wall_restitution", contacts.robot_wall_restitution}}) {
     if (auto p = fraction(name, value)) return p;
   }
-  if (auto p = non_negative("dribbler grip_force", dribbler.grip_force)) return p;
-  if (auto p = positive("dribbler centring_time", dribbler.centring_time)) return p;
-  if (auto p = positive("command_timeout", drive.command_timeout)) return p;
-  if (auto p = positive("wheel_distance", drive.wheel_distance)) return p;
-  if (auto p = non_negative("kicker recharge_time", kicker.recharge_time)) return p;
-  for (const auto& [name, value] : {std::pair{"field_length", geometry.field_length},
-                                    {"field_width", geometry.field_width},
-                                    {"goal_width", geometry.goal_width},
-                                    {"goal_depth", geometry.goal_depth},
-                                    {"goal_height", geometry.goal_height},
-                                    {"goal_wall_thickness", geometry.goal_wall_thickness}}) {
-    if (auto p = positive(name, value)) return p;
-  }
-  if (auto p = non_negative("boundary_width", geometry.boundary_width)) return p;
-  if (auto p = non_negative("boundary_width_goal_line", geometry.boundary_width_goal_line))
-    return p;
+  if (auto p = non_negative_problem("dribbler grip_force", dribbler.grip_force)) return p;
+  if (auto p = positive_problem("dribbler centring_time", dribbler.centring_time)) return p;
+  if (auto p = positive_problem("command_timeout", drive.command_timeout)) return p;
+  if (auto p = positive_problem("wheel_distance", drive.wheel_distance)) return p;
+  if (auto p = non_negative_problem("kicker recharge_time", kicker.recharge_time)) return p;
+  if (const auto problem = field_geometry_problem(geometry))
+    return "geometry." + to_string(*problem);
   return std::nullopt;
 }
 

@@ -16,7 +16,7 @@
 
 namespace susano::sim {
 
-/// Restitution and friction for each pair of fixture kinds (PHYSICS.md section 5).
+/// Restitution and friction for each pair of fixture kinds (docs/physics.md section 5).
 struct ContactParams {
   double ball_robot_restitution = 0.5;  // hull; TIGERs 0.5, ER-Force 0.6
   double ball_robot_friction = 0.22;    // ER-Force

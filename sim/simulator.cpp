@@ -9,6 +9,7 @@
 #include <box2d/b2_world.h>
 
 #include "common/geometry.h"
+#include "common/number_checks.h"
 #include "sim/dribbler.h"
 #include "sim/field_bodies.h"
 #include "sim/kicker.h"
@@ -19,13 +20,9 @@ namespace susano::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Body angles grow without bound while robots turn; beyond this [rad] we wrap them back, so that
 // float precision of the heading never degrades.
 constexpr double kAngleWrapLimit = 64.0 * kPi;
-// Largest speed [m/s] a teleport may give: far above anything an SSL robot or kick produces, far
-// below Box2D's translation limit (40 m/s at our scale and 5 ms).
-constexpr double kMaxTeleportSpeed = 20.0;
 // Largest angular speed [rad/s] a teleport may give.
 constexpr double kMaxTeleportAngularSpeed = 100.0;
 // Chip angles must stay below vertical [degree].
@@ -48,8 +45,15 @@ std::string team_robot(RobotId id) {
 }
 
 SimError nonfinite(const std::string& field, double value) {
-  return {"SUSANO_NONFINITE_VALUE",
-          field + " must be a finite number, got " + std::to_string(value)};
+  return {"SUSANO_NONFINITE_VALUE", field + " must be a finite number, got " + number_text(value)};
+}
+
+// An error naming `prefix` when `position` [m] is outside the walls (the playing area).
+SimResult outside_walls(const std::string& prefix, const Vec2& position, const FieldGeometry& g) {
+  if (g.playing_area().contains(position)) return std::nullopt;
+  return SimError{"SUSANO_OUTSIDE_FIELD", prefix + "position (" + number_text(position.x()) + ", " +
+                                              number_text(position.y()) +
+                                              ") is outside the field walls"};
 }
 
 using NamedValue = std::pair<const char*, double>;
@@ -91,9 +95,9 @@ Simulator::Simulator(const SimConfig& config) : config_(config) {
   create_field_bodies(*world_, config_.geometry);
   ball_ = std::make_unique<Ball>(*world_, config_);
 
-  robots_.reserve(2 * kSlotsPerTeam);
+  robots_.reserve(kRobotSlots);
   for (TeamColor team : kTeamColors) {
-    for (std::uint32_t id = 0; id < kSlotsPerTeam; ++id) {
+    for (std::uint32_t id = 0; id < kRobotIdsPerTeam; ++id) {
       const RobotId robot_id{team, id};
       const b2Vec2 parking(to_b2(kParkingDistance + slot(robot_id)), to_b2(kParkingDistance));
       b2Body* body = create_robot_body(*world_, config_.specs(team), slot(robot_id), parking, 0.0f);
@@ -215,13 +219,13 @@ void Simulator::refresh_states() {
     b2Body* body = robot.body();
     double angle = body->GetAngle();
     if (std::abs(angle) > kAngleWrapLimit) {
-      angle = std::remainder(angle, 2.0 * kPi);
+      angle = normalize_angle(angle);
       body->SetTransform(body->GetPosition(), static_cast<float>(angle));
     }
     RobotState state;
     state.id = robot.id();
     state.position = robot.position();
-    state.orientation = std::remainder(angle, 2.0 * kPi);
+    state.orientation = normalize_angle(angle);
     state.velocity = robot.velocity();
     state.angular_velocity = robot.angular_velocity();
     state.dribbler_ball_contact = robot.ball_relation().front_contact;
@@ -246,7 +250,7 @@ SimResult Simulator::command(TeamColor team, const RobotCommand& command) {
   const auto nonfinite_error = [&](const NamedValue& bad) {
     return error(
         "SUSANO_NONFINITE_VALUE",
-        std::string(bad.first) + " must be a finite number, got " + std::to_string(bad.second));
+        std::string(bad.first) + " must be a finite number, got " + number_text(bad.second));
   };
   if (command.id > kMaxRobotId) {
     return error("SUSANO_BAD_ROBOT_ID", "id must be at most " + std::to_string(kMaxRobotId));
@@ -281,7 +285,7 @@ SimResult Simulator::command(TeamColor team, const RobotCommand& command) {
   if (command.kick_speed < 0.0) return error("SUSANO_BAD_KICK", "kick_speed must not be negative");
   if (command.kick_angle < 0.0 || command.kick_angle > kMaxKickAngle) {
     return error("SUSANO_BAD_KICK",
-                 "kick_angle must be between 0 and " + std::to_string(kMaxKickAngle) + " degrees");
+                 "kick_angle must be between 0 and " + number_text(kMaxKickAngle) + " degrees");
   }
   if (command.dribbler_speed < 0.0) {
     return error("SUSANO_BAD_DRIBBLER", "dribbler_speed must not be negative");
@@ -304,17 +308,11 @@ SimResult Simulator::teleport_ball(const BallTeleport& t) {
   const Vec2 velocity(t.vx.value_or(current.velocity.x()), t.vy.value_or(current.velocity.y()));
   const double z = t.z.value_or(current.z);
   const double vz = t.vz.value_or(current.vz);
-  const FieldGeometry& g = config_.geometry;
-  if (std::abs(position.x()) > g.carpet_half_length() ||
-      std::abs(position.y()) > g.carpet_half_width()) {
-    return SimError{"SUSANO_OUTSIDE_FIELD", prefix + "position (" + std::to_string(position.x()) +
-                                                ", " + std::to_string(position.y()) +
-                                                ") is outside the field walls"};
-  }
+  if (auto error = outside_walls(prefix, position, config_.geometry)) return error;
   if (z < 0.0) return SimError{"SUSANO_BAD_HEIGHT", prefix + "z must not be negative"};
-  if (std::hypot(velocity.norm(), vz) > kMaxTeleportSpeed) {
+  if (exceeds_limit(std::hypot(velocity.norm(), vz), kMaxTeleportSpeed)) {
     return SimError{"SUSANO_TOO_FAST",
-                    prefix + "speed must be at most " + std::to_string(kMaxTeleportSpeed) + " m/s"};
+                    prefix + "speed must be at most " + number_text(kMaxTeleportSpeed) + " m/s"};
   }
   ball_->teleport(position, z, velocity, vz, t.roll);
   if (t.teleport_safely) {
@@ -365,20 +363,14 @@ SimResult Simulator::teleport_robot(const RobotTeleport& t) {
   const Vec2 old_position = robot.present() ? robot.position() : Vec2::Zero();
   const Vec2 position(t.x.value_or(old_position.x()), t.y.value_or(old_position.y()));
   const double orientation = t.orientation.value_or(robot.present() ? robot.orientation() : 0.0);
-  const FieldGeometry& g = config_.geometry;
-  if (std::abs(position.x()) > g.carpet_half_length() ||
-      std::abs(position.y()) > g.carpet_half_width()) {
-    return SimError{"SUSANO_OUTSIDE_FIELD", prefix + "position (" + std::to_string(position.x()) +
-                                                ", " + std::to_string(position.y()) +
-                                                ") is outside the field walls"};
-  }
-  if (std::hypot(t.v_x, t.v_y) > kMaxTeleportSpeed ||
-      std::abs(t.v_angular) > kMaxTeleportAngularSpeed) {
+  if (auto error = outside_walls(prefix, position, config_.geometry)) return error;
+  if (exceeds_limit(std::hypot(t.v_x, t.v_y), kMaxTeleportSpeed) ||
+      exceeds_limit(std::abs(t.v_angular), kMaxTeleportAngularSpeed)) {
     return SimError{"SUSANO_TOO_FAST", prefix + "velocity is too large"};
   }
   if (!robot.present()) robot.set_present(true);
   b2Body* body = robot.body();
-  body->SetTransform(to_b2(position), static_cast<float>(std::remainder(orientation, 2.0 * kPi)));
+  body->SetTransform(to_b2(position), static_cast<float>(normalize_angle(orientation)));
   body->SetLinearVelocity(to_b2(Vec2(t.v_x, t.v_y)));
   body->SetAngularVelocity(static_cast<float>(t.v_angular));
   update_ball_relations();

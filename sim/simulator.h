@@ -63,11 +63,12 @@ class Simulator {
   /// The Box2D world, for tests and benchmarks that inspect it.
   const b2World& world() const { return *world_; }
 
-  /// Table index of a robot: 16 slots per team.
-  static constexpr std::uint32_t kSlotsPerTeam = kMaxRobotId + 1;
-  static std::uint32_t slot(RobotId id) {
-    return static_cast<std::uint32_t>(id.team) * kSlotsPerTeam + id.id;
-  }
+  /// Largest speed [m/s] a teleport may give: far above anything an SSL robot or kick produces,
+  /// far below Box2D's translation limit (40 m/s at our scale and 5 ms).
+  static constexpr double kMaxTeleportSpeed = 20.0;
+
+  /// Table index of a robot: one slot per robot id of each team (robot_slot).
+  static std::uint32_t slot(RobotId id) { return robot_slot(id); }
 
  private:
   void update_ball_relations();

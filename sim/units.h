@@ -1,7 +1,7 @@
 // Conversion between SI units (used everywhere in Susano) and Box2D's internal units.
 // The Box2D world is scaled by 10 units per metre: the packaged library's linear slop of 0.005
 // units becomes 0.5 mm instead of 5 mm (a quarter of the ball's radius), and the per-step
-// translation limit of 2 units still allows 40 m/s at 5 ms (PHYSICS.md section 9).
+// translation limit of 2 units still allows 40 m/s at 5 ms (docs/physics.md section 9).
 #pragma once
 
 #include <box2d/b2_math.h>

@@ -1,4 +1,4 @@
-// Realism presets (ER-Force framework config/simulator-realism, PHYSICS.md section 7) and the
+// Realism presets (ER-Force framework config/simulator-realism, docs/physics.md section 7) and the
 // table of settable fields.
 #include "sim/vision_realism.h"
 
@@ -6,7 +6,9 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
-#include <sstream>
+#include <string>
+
+#include "common/number_checks.h"
 
 namespace susano::sim {
 
@@ -79,11 +81,9 @@ std::string known_field_names() {
 /// Nothing when `value` fits `field`, else the complaint.
 std::optional<std::string> value_problem(const RealismField& field, double value) {
   if (std::isfinite(value) && value >= field.min && value <= field.max) return std::nullopt;
-  std::ostringstream message;
-  message << "realism field " << field.name << " (" << field.description << ") must be a finite "
-          << "number in [" << field.min << ", " << field.max << "] " << field.unit << ", got "
-          << value;
-  return message.str();
+  return "realism field " + std::string(field.name) + " (" + std::string(field.description) +
+         ") must be a finite number in [" + number_text(field.min) + ", " + number_text(field.max) +
+         "] " + std::string(field.unit) + ", got " + number_text(value);
 }
 
 }  // namespace
@@ -168,11 +168,9 @@ std::optional<std::string> realism_problem(const VisionRealism& realism) {
     if (auto problem = value_problem(field, realism.*(field.member))) return problem;
   }
   if (realism.processing_time > realism.vision_delay) {
-    std::ostringstream message;
-    message << "realism field processing_time (" << realism.processing_time
-            << " s) must not exceed vision_delay (" << realism.vision_delay
-            << " s): a frame is sent before it arrives";
-    return message.str();
+    return "realism field processing_time (" + number_text(realism.processing_time) +
+           " s) must not exceed vision_delay (" + number_text(realism.vision_delay) +
+           " s): a frame is sent before it arrives";
   }
   return std::nullopt;
 }

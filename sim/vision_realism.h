@@ -1,5 +1,5 @@
 // How far simulated vision departs from the truth: position and angle noise, missed and false
-// detections, delay (PHYSICS.md section 7). Presets are named after their sources; every field
+// detections, delay (docs/physics.md section 7). Presets are named after their sources; every field
 // can be listed and set by name (command line, scenario files).
 #pragma once
 

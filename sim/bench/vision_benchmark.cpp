@@ -35,7 +35,7 @@ void run_vision(benchmark::State& state, Division division, int robots_per_team,
     // Everything moves a little, as in a match.
     for (RobotState& r : robots) {
       r.position.x() += 0.01 * std::sin(t + r.id.id);
-      r.orientation = std::remainder(r.orientation + 0.05, 6.283185307179586);
+      r.orientation = normalize_angle(r.orientation + 0.05);
     }
     ball.position = {2.0 * std::sin(0.5 * t), 1.5 * std::cos(0.3 * t)};
     vision.capture(t, ball, robots);

@@ -11,8 +11,7 @@ namespace susano::sim {
 
 namespace {
 
-constexpr int kSlotsPerTeam = static_cast<int>(kMaxRobotId) + 1;
-constexpr int kSlots = 2 * kSlotsPerTeam;
+constexpr int kSlots = static_cast<int>(kRobotSlots);
 constexpr double kMicrosecondsPerSecond = 1e6;
 /// A robot counts as partially inside a defense area only when it reaches this far over the
 /// line [m] (TIGERs' partial touch margin of 20 mm), so that touching the line is no foul.
@@ -22,7 +21,7 @@ constexpr double kPartialInsideTolerance = 0.02;
 constexpr double kPushedGap = 0.01;
 
 int slot(RobotId id) {
-  return static_cast<int>(id.team) * kSlotsPerTeam + static_cast<int>(std::min(id.id, kMaxRobotId));
+  return static_cast<int>(robot_slot({id.team, std::min(id.id, kMaxRobotId)}));
 }
 
 int team_index(TeamColor team) {
@@ -40,26 +39,44 @@ bool is_touch(const SimEvent& e) {
   return e.type == SimEventType::kTouch || e.type == SimEventType::kKick;
 }
 
-/// Signed distance [m] from `p` to the defense area on `side` (lines included): negative
-/// inside.
-double defense_area_distance(const FieldGeometry& g, int side, const Vec2& p) {
-  const double half_line = g.line_thickness / 2.0;
-  const double x0 = g.half_length() - g.defense_area_depth - half_line;
-  const double x1 = g.half_length() + half_line;
-  const double hw = g.defense_area_width / 2.0 + half_line;
-  const Vec2 q(side * p.x(), p.y());
-  const double dx = std::max(x0 - q.x(), q.x() - x1);
-  const double dy = std::abs(q.y()) - hw;
-  if (dx <= 0.0 && dy <= 0.0) return std::max(dx, dy);
-  return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
-}
+/// Where a ball that went from `before` to `now` [m] left the field, as the parameter t in
+/// [0, 1] of the crossing along the way and whether it crossed a goal line (else a touch line).
+struct Crossing {
+  double t = 1.0;
+  bool over_goal_line = false;
+};
 
-/// Distance [m] from `p` to the segment from `a` to `b`.
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+/// The crossing of a ball that is out now (FieldGeometry::ball_out) and was in before: the
+/// earlier of the goal line and touch line crossings of its centre a ball radius beyond the
+/// lines' outer edges. Susano: a ball that left over a corner, beyond both lines but within a ball
+/// radius of each, crossed the corner's circle; it counts as over the line it is further beyond.
+Crossing crossing(const FieldGeometry& g, const Vec2& before, const Vec2& now) {
+  const Rect field = g.field_with_lines();
+  const double x_line = field.max.x() + g.ball_radius;
+  const double y_line = field.max.y() + g.ball_radius;
+  const Vec2 d = now - before;
+  double t_goal_line = 2.0, t_touch_line = 2.0;
+  if (std::abs(now.x()) > x_line && d.x() != 0.0) {
+    t_goal_line = (std::copysign(x_line, now.x()) - before.x()) / d.x();
+  }
+  if (std::abs(now.y()) > y_line && d.y() != 0.0) {
+    t_touch_line = (std::copysign(y_line, now.y()) - before.y()) / d.y();
+  }
+  if (std::abs(now.x()) > x_line || std::abs(now.y()) > y_line) {
+    const bool over_goal_line = t_goal_line <= t_touch_line;
+    return {std::clamp(over_goal_line ? t_goal_line : t_touch_line, 0.0, 1.0), over_goal_line};
+  }
+  Crossing c;
+  const Circle corner{
+      Vec2(std::copysign(field.max.x(), now.x()), std::copysign(field.max.y(), now.y())),
+      g.ball_radius};
+  const Intersections hits = segment_circle_intersections(Segment{before, now}, corner);
+  if (!hits.empty() && d.squaredNorm() > 0.0) {
+    c.t = std::clamp((hits[0] - before).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  }
+  const Vec2 at = before + c.t * d;
+  c.over_goal_line = std::abs(at.x()) - field.max.x() >= std::abs(at.y()) - field.max.y();
+  return c;
 }
 
 }  // namespace
@@ -174,13 +191,8 @@ void AutoRef::detect_ball_left_field(const AutorefView& view, const BallState& b
                                      std::span<const RobotState> robots,
                                      std::vector<GameEvent>& out) {
   const FieldGeometry& g = config_.geometry;
-  // Fully over the line: the lines belong to the field (rules 2.1.3, 6).
-  const double x_line = g.half_length() + g.line_thickness / 2.0 + g.ball_radius;
-  const double y_line = g.half_width() + g.line_thickness / 2.0 + g.ball_radius;
-  const auto outside = [&](const Vec2& p) {
-    return std::abs(p.x()) > x_line || std::abs(p.y()) > y_line;
-  };
-  const bool outside_now = outside(ball.position);
+  // Wholly over the line: the lines belong to the field (rules 2.1.3, 6).
+  const bool outside_now = g.ball_out(ball.position);
   const bool report = outside_now && !ball_outside_ && previous_ball_.has_value() &&
                       ball_may_be_played(view.state.phase);
   const BallState before = previous_ball_.value_or(ball);
@@ -188,18 +200,10 @@ void AutoRef::detect_ball_left_field(const AutorefView& view, const BallState& b
   previous_ball_ = ball;
   if (!report) return;
 
-  // Where the ball crossed: the earlier of the goal line and touch line crossings.
-  const Vec2 d = ball.position - before.position;
-  double t_goal_line = 2.0, t_touch_line = 2.0;
-  if (std::abs(ball.position.x()) > x_line && d.x() != 0.0) {
-    t_goal_line = (std::copysign(x_line, ball.position.x()) - before.position.x()) / d.x();
-  }
-  if (std::abs(ball.position.y()) > y_line && d.y() != 0.0) {
-    t_touch_line = (std::copysign(y_line, ball.position.y()) - before.position.y()) / d.y();
-  }
-  const bool over_goal_line = t_goal_line <= t_touch_line;
-  const double t = std::clamp(over_goal_line ? t_goal_line : t_touch_line, 0.0, 1.0);
-  const Vec2 location = before.position + t * d;
+  const Crossing cross = crossing(g, before.position, ball.position);
+  const bool over_goal_line = cross.over_goal_line;
+  const double t = cross.t;
+  const Vec2 location = before.position + t * (ball.position - before.position);
   const double z = before.z + t * (ball.z - before.z);
 
   const std::optional<RobotId> toucher = last_touch();
@@ -306,7 +310,8 @@ void AutoRef::detect_defense_area_distance(const AutorefView& view, const BallSt
   for (const RobotState& r : robots) {
     const int opponent_side = -own_side(r.id.team, view);
     const double distance =
-        defense_area_distance(config_.geometry, opponent_side, r.position) - robot_radius_;
+        config_.geometry.defense_area_with_lines(opponent_side).signed_distance(r.position) -
+        robot_radius_;
     if (distance >= limit) continue;
     if (!cooled_down(GameEvent::ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA, slot(r.id), view.time)) {
       continue;
@@ -337,7 +342,7 @@ void AutoRef::detect_defense_area_touches(const AutorefView& view,
     const TeamColor team = r->id.team;
     const int own = own_side(team, view);
     // Rules 8.4.2: partially or fully inside the opponent defense area.
-    const double to_opponent_area = defense_area_distance(g, -own, r->position);
+    const double to_opponent_area = g.defense_area_with_lines(-own).signed_distance(r->position);
     if (to_opponent_area < robot_radius_ - kPartialInsideTolerance) {
       if (cooled_down(GameEvent::ATTACKER_TOUCHED_BALL_IN_DEFENSE_AREA, slot(r->id), view.time)) {
         out.push_back(game_events::attacker_touched_ball_in_defense_area(
@@ -348,7 +353,7 @@ void AutoRef::detect_defense_area_touches(const AutorefView& view,
     // Rules 8.4.1 Multiple Defenders: a robot other than the keeper entirely inside its own
     // defense area, unless an attacker pushes it.
     if (r->id.id == view.goalkeeper[team_index(team)]) continue;
-    const double to_own_area = defense_area_distance(g, own, r->position);
+    const double to_own_area = g.defense_area_with_lines(own).signed_distance(r->position);
     if (to_own_area > -robot_radius_) continue;
     const bool pushed = std::any_of(robots.begin(), robots.end(), [&](const RobotState& o) {
       return o.id.team != team &&
@@ -487,7 +492,7 @@ void AutoRef::detect_placement(const AutorefView& view, const BallState& ball,
   for (const RobotState& r : robots) {
     auto& since = interference_since_[slot(r.id)];
     if (r.id.team == placing ||
-        segment_distance(r.position, ball.position, target) >= interference_limit) {
+        point_segment_distance(r.position, Segment{ball.position, target}) >= interference_limit) {
       since.reset();
       continue;
     }

@@ -17,20 +17,12 @@ double sign_of(double v) {
   return v < 0.0 ? -1.0 : 1.0;
 }
 
-/// Clamps into the field, free_kick_line_offset inside the lines.
-Vec2 inside_field(Vec2 p, const FieldGeometry& g, const RuleParams& r) {
-  const double max_x = g.half_length() - r.free_kick_line_offset;
-  const double max_y = g.half_width() - r.free_kick_line_offset;
-  if (std::abs(p.x()) > max_x) p.x() = std::copysign(max_x, p.x());
-  if (std::abs(p.y()) > max_y) p.y() = std::copysign(max_y, p.y());
-  return p;
-}
-
-/// Moves out of the defense areas grown by free_kick_defense_area_offset, along the axis that
-/// needs the shorter move.
+/// Moves out of the defense areas (between their line centres) grown by
+/// free_kick_defense_area_offset, along the axis that needs the shorter move.
 Vec2 out_of_defense_areas(Vec2 p, const FieldGeometry& g, const RuleParams& r) {
-  const double max_x = g.half_length() - g.defense_area_depth - r.free_kick_defense_area_offset;
-  const double min_y = g.defense_area_width / 2.0 + r.free_kick_defense_area_offset;
+  const Rect area = g.defense_area(kPositiveSide);
+  const double max_x = area.min.x() - r.free_kick_defense_area_offset;
+  const double min_y = area.max.y() + r.free_kick_defense_area_offset;
   if (std::abs(p.x()) > max_x && std::abs(p.y()) < min_y) {
     const double dx = std::abs(std::abs(p.x()) - max_x);
     const double dy = std::abs(min_y - std::abs(p.y()));
@@ -50,13 +42,12 @@ bool on_positive_half(TeamColor team, bool blue_on_positive_half) {
 }  // namespace
 
 Vec2 valid_free_kick_position(const Vec2& p, const FieldGeometry& g, const RuleParams& r) {
-  return out_of_defense_areas(inside_field(p, g, r), g, r);
+  // At least free_kick_line_offset inside the lines (from their centres, as the GC measures).
+  return out_of_defense_areas(g.field_area().clamp_inside(p, r.free_kick_line_offset), g, r);
 }
 
 Vec2 throw_in_position(const Vec2& location, const FieldGeometry& g, const RuleParams& r) {
-  Vec2 p = location;
-  const double max_x = g.half_length() - r.free_kick_line_offset;
-  if (std::abs(p.x()) > max_x) p.x() = std::copysign(max_x, p.x());
+  Vec2 p = g.field_area().clamp_inside(location, r.free_kick_line_offset);
   p.y() = sign_of(location.y()) * (g.half_width() - r.throw_in_offset);
   return valid_free_kick_position(p, g, r);
 }
@@ -145,15 +136,11 @@ std::optional<Vec2> placement_position_for_event(const GameEvent& event,
   }
 }
 
-bool ball_in_field(const Vec2& ball, const FieldGeometry& g) {
-  return g.in_field(ball);
-}
-
 bool placement_required(const BallState& ball, const Vec2& target, const FieldGeometry& g,
                         const RuleParams& r, double steady_speed) {
   if (ball.velocity.norm() >= steady_speed) return true;
   if ((ball.position - target).norm() > r.placement_not_required_distance) return true;
-  if (!ball_in_field(ball.position, g)) return true;
+  if (!g.in_field(ball.position)) return true;
   for (const int side : {kPositiveSide, kNegativeSide}) {
     if (g.in_defense_area(side, ball.position, r.placement_not_required_defense_distance)) {
       return true;

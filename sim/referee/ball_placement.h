@@ -48,7 +48,4 @@ std::optional<Vec2> placement_position_for_event(const GameEvent& event,
 bool placement_required(const BallState& ball, const Vec2& target, const FieldGeometry& g,
                         const RuleParams& r, double steady_speed);
 
-/// The ball is inside the field lines (lines included).
-bool ball_in_field(const Vec2& ball, const FieldGeometry& g);
-
 }  // namespace susano::sim

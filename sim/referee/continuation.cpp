@@ -111,10 +111,7 @@ bool RefereeEngine::stop_issues() const {
       (ball_.position - *placement_pos_).norm() > config_.rules.placement_not_required_distance) {
     return true;
   }
-  if (std::abs(ball_.position.x()) > g.half_length() ||
-      std::abs(ball_.position.y()) > g.half_width()) {
-    return true;
-  }
+  if (!g.field_area().contains(ball_.position)) return true;
   return ball_.velocity.norm() >= config_.ball_steady_speed;
 }
 

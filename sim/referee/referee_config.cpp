@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "common/number_checks.h"
+
 namespace susano::sim {
 
 namespace {
@@ -15,13 +17,6 @@ constexpr double kDivAKeeperHeldBallTimeout = 5.0;
 constexpr double kDivBFreeKickTimeout = 10.0;
 constexpr double kDivBNoProgressTimeout = 10.0;
 constexpr double kDivBKeeperHeldBallTimeout = 10.0;
-
-bool positive(double v) {
-  return std::isfinite(v) && v > 0.0;
-}
-bool non_negative(double v) {
-  return std::isfinite(v) && v >= 0.0;
-}
 
 }  // namespace
 
@@ -61,13 +56,9 @@ std::optional<std::string> RefereeConfig::validate() const {
       {"ball_steady_speed", ball_steady_speed},
       {"ball_stationary_speed", ball_stationary_speed},
       {"no_progress_tolerance", no_progress_tolerance},
-      {"geometry.field_length", geometry.field_length},
-      {"geometry.field_width", geometry.field_width},
   };
   for (const auto& [name, value] : positives) {
-    if (!positive(value)) {
-      return std::string(name) + " must be positive and finite, got " + std::to_string(value);
-    }
+    if (auto problem = positive_problem(name, value)) return problem;
   }
   const std::pair<const char*, double> non_negatives[] = {
       {"rules.stop_ball_distance", r.stop_ball_distance},
@@ -87,17 +78,14 @@ std::optional<std::string> RefereeConfig::validate() const {
       {"auto_placement_tolerance", auto_placement_tolerance},
   };
   for (const auto& [name, value] : non_negatives) {
-    if (!non_negative(value)) {
-      return std::string(name) + " must be non-negative and finite, got " + std::to_string(value);
-    }
+    if (auto problem = non_negative_problem(name, value)) return problem;
   }
   if (r.fouls_per_yellow_card < 1) return std::string("rules.fouls_per_yellow_card must be >= 1");
   if (r.placement_failures_limit < 1) {
     return std::string("rules.placement_failures_limit must be >= 1");
   }
-  if (geometry.max_robots_per_team < 1) {
-    return std::string("geometry.max_robots_per_team must be >= 1");
-  }
+  if (const auto problem = field_geometry_problem(geometry))
+    return "geometry." + to_string(*problem);
   for (const TeamColor color : kTeamColors) {
     if (team(color).goalkeeper > kMaxRobotId) {
       return "teams." + std::string(to_string(color)) + ".goalkeeper must be at most " +

@@ -37,10 +37,10 @@ TEST(DefaultCameras, DivisionAHasFourQuadrantsWithOverlap) {
     EXPECT_DOUBLE_EQ(c.position.y(), sy * hy / 2.0);
     EXPECT_DOUBLE_EQ(c.position.z(), 4.0);
     // Outer edges at the carpet's edge, inner edges half the overlap past the centre lines.
-    EXPECT_DOUBLE_EQ(sx > 0 ? c.region.x_max : -c.region.x_min, hx);
-    EXPECT_DOUBLE_EQ(sx > 0 ? -c.region.x_min : c.region.x_max, half_overlap);
-    EXPECT_DOUBLE_EQ(sy > 0 ? c.region.y_max : -c.region.y_min, hy);
-    EXPECT_DOUBLE_EQ(sy > 0 ? -c.region.y_min : c.region.y_max, half_overlap);
+    EXPECT_DOUBLE_EQ(sx > 0 ? c.region.max.x() : -c.region.min.x(), hx);
+    EXPECT_DOUBLE_EQ(sx > 0 ? -c.region.min.x() : c.region.max.x(), half_overlap);
+    EXPECT_DOUBLE_EQ(sy > 0 ? c.region.max.y() : -c.region.min.y(), hy);
+    EXPECT_DOUBLE_EQ(sy > 0 ? -c.region.min.y() : c.region.max.y(), half_overlap);
   }
 }
 
@@ -51,10 +51,10 @@ TEST(DefaultCameras, DivisionBHasTwoHalvesAndParametersApply) {
   layout.height = 6.0;
   const auto cameras = default_cameras(field, Division::kB, layout);
   ASSERT_EQ(cameras.size(), 2u);
-  EXPECT_DOUBLE_EQ(cameras[0].region.x_max, 0.25);
-  EXPECT_DOUBLE_EQ(cameras[1].region.x_min, -0.25);
-  EXPECT_DOUBLE_EQ(cameras[0].region.y_min, -field.carpet_half_width());
-  EXPECT_DOUBLE_EQ(cameras[0].region.y_max, field.carpet_half_width());
+  EXPECT_DOUBLE_EQ(cameras[0].region.max.x(), 0.25);
+  EXPECT_DOUBLE_EQ(cameras[1].region.min.x(), -0.25);
+  EXPECT_DOUBLE_EQ(cameras[0].region.min.y(), -field.carpet_half_width());
+  EXPECT_DOUBLE_EQ(cameras[0].region.max.y(), field.carpet_half_width());
   EXPECT_DOUBLE_EQ(cameras[1].position.x(), field.carpet_half_length() / 2.0);
   EXPECT_DOUBLE_EQ(cameras[1].position.y(), 0.0);
   EXPECT_DOUBLE_EQ(cameras[1].position.z(), 6.0);
@@ -105,8 +105,8 @@ TEST(CameraModel, PixelsFollowTheImageAxesAndTheRegionFits) {
     EXPECT_GT(right.x(), centre.x());
     EXPECT_LT(up.y(), centre.y());
     // Every corner of the region fits in the image, on the carpet and at robot height.
-    for (double x : {c.region.x_min, c.region.x_max}) {
-      for (double y : {c.region.y_min, c.region.y_max}) {
+    for (double x : {c.region.min.x(), c.region.max.x()}) {
+      for (double y : {c.region.min.y(), c.region.max.y()}) {
         for (double z : {0.0, 0.15}) {
           const Vec2 p = c.pixel({x, y, z});
           EXPECT_GE(p.x(), -1e-6);

@@ -1,4 +1,4 @@
-// Realism presets (PHYSICS.md section 7) and setting single fields by name.
+// Realism presets (docs/physics.md section 7) and setting single fields by name.
 #include <gtest/gtest.h>
 
 #include <cmath>

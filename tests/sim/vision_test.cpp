@@ -254,8 +254,7 @@ Samples sample(const VisionRealism& realism, int frames, std::uint64_t seed) {
           const RobotState& truth = robots[r.robot_id()];
           s.robot_dx.push_back(r.x() / 1000.0 - truth.position.x());
           s.robot_dy.push_back(r.y() / 1000.0 - truth.position.y());
-          s.dphi.push_back(
-              std::remainder(r.orientation() - truth.orientation, 2 * std::numbers::pi));
+          s.dphi.push_back(angle_difference(r.orientation(), truth.orientation));
         }
       }
     }

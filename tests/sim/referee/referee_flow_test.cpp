@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "common/geometry.h"
 #include "referee_test_util.h"
@@ -20,7 +19,6 @@ using testing::Recorder;
 using testing::SimHarness;
 using testing::SyntheticHarness;
 
-constexpr double kPi = std::numbers::pi;
 constexpr RobotId kBlue0{TeamColor::kBlue, 0};
 constexpr RobotId kBlue1{TeamColor::kBlue, 1};
 constexpr RobotId kYellow0{TeamColor::kYellow, 0};
@@ -216,6 +214,39 @@ TEST(RefereeBallOut, AimlessKickInDivisionB) {
   const Vec2 p = designated(h.gc.message());
   EXPECT_NEAR(p.x(), -1.0 + 0.0965, 0.01);
   EXPECT_NEAR(p.y(), 1.0, 0.01);
+}
+
+TEST(RefereeBallOut, BallWhollyOverTheCornerIsOutBeforeASquareBoxWouldSayIt) {
+  // Rules: the ball is out once it is wholly over the outer edge of the lines. Rolling out over
+  // the corner, it leaves the field while its centre is still within a ball radius of both the
+  // goal line's and the touch line's outer edges: FieldGeometry::ball_out measures round the
+  // corner, as the AI's possession finder does.
+  SyntheticHarness h(division_b_referee());
+  const FieldGeometry& g = h.gc.config().geometry;
+  const Rect field = g.field_with_lines();
+  ASSERT_TRUE(h.gc.set_command(Referee_Command_FORCE_START));
+  h.ball.position = field.max - Vec2(0.02, 0.02);  // inside, near the positive corner
+  h.ball.velocity = Vec2(0.12, 0.1);               // slowly out, more along x
+  ASSERT_TRUE(h.run_until(
+      [&] {
+        return h.recorder.count(GameEvent::BALL_LEFT_FIELD_GOAL_LINE) +
+                   h.recorder.count(GameEvent::BALL_LEFT_FIELD_TOUCH_LINE) >
+               0;
+      },
+      2.0));
+  // Out over the goal line (further beyond it than beyond the touch line), by nobody.
+  const GameEvent* out = h.recorder.first(GameEvent::BALL_LEFT_FIELD_GOAL_LINE);
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(h.recorder.count(GameEvent::BALL_LEFT_FIELD_TOUCH_LINE), 0);
+  // At the report the centre is within a ball radius of both lines, yet the ball is out.
+  const Vec2 p = h.ball.position;
+  EXPECT_LT(p.x(), field.max.x() + g.ball_radius);
+  EXPECT_LT(p.y(), field.max.y() + g.ball_radius);
+  EXPECT_TRUE(g.ball_out(p));
+  // Where it crossed: on the corner's circle, a ball radius from the lines' corner.
+  const Vec2 location(out->ball_left_field_goal_line().location().x(),
+                      out->ball_left_field_goal_line().location().y());
+  EXPECT_NEAR((location - field.max).norm(), g.ball_radius, 1e-4);
 }
 
 // ---- placement by the teams --------------------------------------------------------------------

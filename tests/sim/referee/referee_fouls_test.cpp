@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "common/geometry.h"
 #include "referee_test_util.h"
@@ -16,7 +15,6 @@ namespace {
 using testing::SimHarness;
 using testing::SyntheticHarness;
 
-constexpr double kPi = std::numbers::pi;
 constexpr RobotId kBlue0{TeamColor::kBlue, 0};
 constexpr RobotId kBlue1{TeamColor::kBlue, 1};
 constexpr RobotId kYellow1{TeamColor::kYellow, 1};
