@@ -93,7 +93,7 @@ class BallTrajectory {
 /// When the ball's phase changes, as the estimator sees it in the tracked velocity.
 struct BallPhaseEstimatorParams {
   /// A speed rising faster than this [m/s^2] between two updates starts a new sliding phase from
-  /// the new speed (a kick or a push; a collision also leaves the ball sliding, PHYSICS.md
+  /// the new speed (a kick or a push; a collision also leaves the ball sliding, docs/physics.md
   /// section 3). Well above the model's decelerations and the tracker's velocity noise (about
   /// 0.05 m/s per 15 ms tick, 3 m/s^2), well below a kick's (hundreds of m/s^2). Susano's choice.
   double kick_acceleration = 5.0;
@@ -116,16 +116,9 @@ struct BallPhaseEstimatorParams {
   BallPhase unknown_history_phase = BallPhase::kRolling;
 };
 
-/// Guesses the phase from recent speeds, since vision does not report it. The estimator keeps
-/// the peak speed of the current run (since the last kick, impact or rest): by the model, a run
-/// that began at v0 slides until its speed falls to k v0, so the ball is sliding while speed >
-/// k_switch * peak (with phase_start_speed = peak) and rolling below. A new sliding run starts
-/// when the speed exceeds the peak by more than speed_noise, rises faster than
-/// kick_acceleration, or the direction turns by more than impact_angle; the run ends when the
-/// ball is at rest (at or below the model's stop_speed). A chipped ball in the air is kFlying;
-/// when it lands it starts a rolling-only run (the chip model's rolling phase), and so does a
-/// ball first seen moving when unknown_history_phase is kRolling. An invisible ball keeps the
-/// last estimate.
+/// Guesses the phase from recent speeds, since vision does not report it: sliding while the speed
+/// is above k_switch times the peak of the current run, rolling below; kicks, pushes and impacts
+/// start a new run (docs/ai.md section 6). An invisible ball keeps the last estimate.
 class BallPhaseEstimator {
  public:
   explicit BallPhaseEstimator(BallPhaseEstimatorParams params = {}) : params_(params) {}

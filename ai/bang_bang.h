@@ -32,10 +32,8 @@ double bang_bang_time(double distance, double initial_speed_along, const RobotLi
 /// Time [s] for a robot at `from` [m] moving at `initial_velocity` [m/s] to reach `to` [m] and
 /// stop there, by the synchronized-axes method (TIGERs' BangBangTrajectory2D): the limits are
 /// split between x and y as cos(a) and sin(a), each axis moves by bang_bang_time, and a is found
-/// by bisection so that both axes arrive together. For a robot at rest this is the straight-line
-/// time; with a velocity across the line it accounts for braking that velocity. Chosen over the
-/// per-axis maximum with the full limits on each axis, which lets the robot accelerate sqrt(2)
-/// times harder than it can on a diagonal and so promises interceptions it cannot make.
+/// by bisection so that both axes arrive together (why not the per-axis maximum: docs/ai.md
+/// section 7).
 double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_velocity,
                          const RobotLimits& limits);
 

@@ -16,14 +16,14 @@ namespace susano::ai {
 /// How the path is searched.
 struct InterceptionParams {
   /// Spacing [m] of the sampled points along the ball's path. TIGERs sample about every 0.3 m
-  /// (AI.md); Susano samples finer and then refines the crossing by bisection.
+  /// (docs/ai.md section 7); Susano samples finer and then refines the crossing by bisection.
   double sample_step = 0.1;
   /// At most this many samples per path (bounded work per robot and tick); a longer path is
   /// sampled more coarsely.
   int max_samples = 200;
   /// The robot must be at the point at least this long [s] before the ball: vision delay
-  /// (35 ms, PHYSICS.md section 7), one control tick (15 ms) and about 50 ms to turn and settle
-  /// (Susano's choice).
+  /// (35 ms, docs/physics.md section 7), one control tick (15 ms) and about 50 ms to turn and
+  /// settle (Susano's choice).
   double min_slack = 0.1;
   /// Precision [m] of the bisection between the last late sample and the first early one.
   double refine_tolerance = 0.005;

@@ -20,12 +20,12 @@ Vec2 from_goal_polar(const GoalPolar& polar, const Vec2& goal_center) {
 }
 
 double defense_area_exit_radius(const FieldGeometry& field, double theta, double margin) {
-  // The defense area relative to our goal centre G, as FieldGeometry::in_defense_area draws it:
-  // x in [-h, depth + h], |y| <= width / 2 + h (h: half a line, the lines belong to the area),
-  // grown by `margin` with rounded corners. G is inside it, so a ray from G leaves it once.
-  const double h = field.line_thickness / 2.0;
-  const double depth = field.defense_area_depth + h;  // x of the penalty stretch's outer edge
-  const double half_width = field.defense_area_width / 2.0 + h;
+  // Our defense area with its lines (FieldGeometry::in_defense_area), relative to our goal
+  // centre G, grown by `margin` with rounded corners. G is inside it, so a ray from G leaves it
+  // once.
+  const Rect area = field.defense_area_with_lines(-1);
+  const double depth = area.max.x() - field.goal_center(-1).x();  // to the stretch's outer edge
+  const double half_width = area.max.y();
   const double m = std::max(margin, 0.0);
   const Vec2 u = unit_vector(theta);
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -72,11 +72,7 @@ MarkerPosition marker_position(const Vec2& opponent, const FieldGeometry& field,
 
   // The field: clamp the coordinates to the field lines' outer edges grown by field_margin.
   const Vec2 raw = from_goal_polar(p, goal);
-  const double hl =
-      std::max(0.0, field.half_length() + field.line_thickness / 2.0 + params.field_margin);
-  const double hw =
-      std::max(0.0, field.half_width() + field.line_thickness / 2.0 + params.field_margin);
-  m.position = Vec2(std::clamp(raw.x(), -hl, hl), std::clamp(raw.y(), -hw, hw));
+  m.position = field.field_with_lines().clamp_inside(raw, -params.field_margin);
   m.field_clamped = m.position != raw;
   return m;
 }

@@ -1,5 +1,6 @@
 // The seed's man-to-man marking position (TDP section 2.3, eq. (9)-(12)): where our robot stands
 // to mark one opponent, on the line from our goal centre to the opponent's (predicted) position.
+// The equations and their edges: docs/ai.md section 4.
 #pragma once
 
 #include "ai/world_state.h"
@@ -26,10 +27,8 @@ struct ManToManParams {
   /// How far [m] the marker's centre may be beyond the outer edges of the field lines (negative:
   /// stay that far inside). 0: on the field (Susano's choice).
   double field_margin = 0.0;
-  /// Horizon t [s] of the linear prediction (TDP eq. (13)) in marker_position_for. The seed
-  /// gives no value. 0.3 s is about the time a robot with the default RobotLimits (3 m/s^2 up,
-  /// 6 m/s^2 braking) needs to move 0.1 m from rest to rest (0.32 s): the marker looks ahead by
-  /// about its own lag behind a small move (Susano's choice, to tune in scenarios).
+  /// Horizon t [s] of the linear prediction (TDP eq. (13)) in marker_position_for: about the
+  /// marker's own lag behind a small move (Susano's choice, docs/ai.md section 4).
   double prediction_time = 0.3;
 };
 
@@ -64,17 +63,9 @@ struct MarkerPosition {
 /// FieldGeometry::in_defense_area with a margin).
 double defense_area_exit_radius(const FieldGeometry& field, double theta, double margin);
 
-/// TDP eq. (9)-(12) for an opponent at `opponent` [m, team frame], with the edges handled:
-///  - theta is clamped to +-max_polar_angle (an opponent behind our goal line is marked from the
-///    goal line, not from behind the goal);
-///  - delta_r is at least 0, so the formula never puts the marker beyond the opponent;
-///  - a negative formula radius (opponent closer to our goal centre than delta_r) becomes 0;
-///  - the radius is raised to the defense area's exit radius: the marker never stands inside
-///    our defense area grown by defense_area_margin. When the opponent itself is that close, the
-///    marker stands on the grown area's boundary on the opponent's ray, possibly beyond it;
-///  - finally the coordinates are clamped onto the field (grown by field_margin). This never
-///    moves the marker into the defense area as long as the defense area plus its margin is
-///    narrower than the field plus its margin (true for every valid geometry at the defaults).
+/// TDP eq. (9)-(12) for an opponent at `opponent` [m, team frame], with the edges handled in
+/// order (docs/ai.md section 4): the polar angle, a negative gap or radius, our defense area
+/// grown by defense_area_margin, the field grown by field_margin.
 MarkerPosition marker_position(const Vec2& opponent, const FieldGeometry& field,
                                const ManToManParams& params = {});
 

@@ -11,9 +11,6 @@ namespace susano::ai {
 
 namespace {
 
-/// Robots per team the finder reserves room for: every pattern id SSL-Vision reports.
-constexpr std::size_t kMaxRobotsPerTeam = kMaxRobotId + 1;
-
 /// TDP eq. (6): E_team = max(E_robot); 0 for a team without robots.
 double best_rating(std::span<const RobotPossessionEvaluation> evaluations) {
   double best = 0.0;
@@ -90,8 +87,8 @@ bool kick_detected(double filtered_speed, double previous_filtered_speed, double
 }
 
 PossessionFinder::PossessionFinder(PossessionParams params) : params_(params) {
-  friends_.reserve(kMaxRobotsPerTeam);
-  opponents_.reserve(kMaxRobotsPerTeam);
+  friends_.reserve(kRobotIdsPerTeam);
+  opponents_.reserve(kRobotIdsPerTeam);
 }
 
 void PossessionFinder::reset() {
@@ -131,7 +128,7 @@ Possession PossessionFinder::update(const WorldState& world) {
   r.e_opponent = best_rating(opponents_);
 
   r.kick = kick_detected(r.filtered_speed, v_prev, params_.stop_speed);  // TDP eq. (8)
-  r.ball_out = !world.field.in_field(ball, world.field.ball_radius);
+  r.ball_out = world.field.ball_out(ball);  // the referee's rule, FieldGeometry::ball_out
   if (r.ball_out) {
     // The retention of eq. (8) ends when the ball leaves the field; an out ball is nobody's.
     r.estimate = Possession::kAmbiguous;

@@ -1,5 +1,6 @@
 // The ball possession finder of the seed (TDP section 2.2, eq. (1)-(8)): which team owns the
 // ball, rated from each robot's distance to the ball and the ball's angle off its heading.
+// The equations and Susano's readings of them: docs/ai.md section 3.
 #pragma once
 
 #include <cstdint>
@@ -40,28 +41,12 @@ struct PolarVelocity {
   double angle = 0.0;  // v_theta [rad] in (-pi, pi]: 0 towards the opponent's goal (+x)
 };
 
-/// TDP eq. (1) in the seed's polar frame (origin at the centre of our goal, polar axis along
-/// +x of the team frame, towards the opponent's goal).
-///
-/// What that origin changes: nothing, for a velocity. A velocity is a free vector; moving the
-/// origin from the field centre to our goal centre shifts positions, not directions, so v_r is
-/// |v| and v_theta is the team-frame direction of the ball's motion (0 towards the opponent's
-/// goal, +-pi towards ours). The origin would matter only if v_r were read as the radial
-/// component dr/dt (towards or away from our goal); the seed calls v_r "the speed scalar" and
-/// compares its average with a stop speed, and under the radial reading a ball crossing the
-/// field at a constant distance from our goal would count as stopped, so Susano does not read
-/// it that way. Eq. (3)-(4) use only robot-relative quantities, which are origin-free as well.
-/// v_theta enters none of eq. (2)-(8); the finder reports it for annotations.
+/// TDP eq. (1) in the seed's polar frame at our goal centre: |v| and the team-frame direction
+/// (the origin does not change a velocity; docs/ai.md section 3).
 PolarVelocity polar_velocity(const Vec2& velocity);
 
-/// TDP eq. (2): V_n = alpha v_n + (1 - alpha) V_{n-1}, on the speed scalar v_rn [m/s].
-///
-/// The seed writes v_n (the vector of eq. (1)) but calls the result "the filtered ball speed"
-/// and "the average ball speed" and compares it with the speed V_stop, so Susano filters the
-/// speed. Filtering the vector and taking its length would differ only when the ball changes
-/// direction: a ball bouncing off a wall or a robot at 2 m/s would see its filtered vector shrink
-/// (opposite samples cancel), could fall below V_stop while the ball is fast and then "cross"
-/// V_stop again, a false kick for eq. (8). The speed filter has no such artefact.
+/// TDP eq. (2): V_n = alpha v_n + (1 - alpha) V_{n-1}, on the speed scalar v_rn [m/s] (the
+/// speed, not the vector: docs/ai.md section 3).
 double filter_speed(double previous_filtered, double speed, double alpha);
 
 /// TDP eq. (3): E_L = 1 - r_ball / L_limit for r_ball < L_limit, else 0. `distance` [m].
@@ -82,10 +67,8 @@ struct RobotPossessionEvaluation {
   double e_robot = 0.0;     // E_robot = E_L E_theta, eq. (5)
 };
 
-/// TDP eq. (3)-(5) for `robot` and a ball at `ball` [m]. theta_ball is the angle between the
-/// robot's heading (its centre line, through the dribbler) and the direction from the robot's
-/// centre to the ball; r_ball is measured between the centres (a ball held at the dribbler of a
-/// robot with centre_to_dribbler 0.075 m is about 0.097 m away: E_L about 0.81).
+/// TDP eq. (3)-(5) for `robot` and a ball at `ball` [m]: r_ball between the centres, theta_ball
+/// from the robot's heading to the direction of the ball.
 RobotPossessionEvaluation evaluate_robot(const TrackedRobot& robot, const Vec2& ball,
                                          const PossessionParams& params);
 
@@ -112,22 +95,9 @@ struct PossessionReport {
   double e_opponent = 0.0;  // E_opponent, eq. (6)
 };
 
-/// TDP section 2.2 as a per-tick filter. Each update with a visible ball:
-///  1. filters the ball's speed (eq. (1)-(2));
-///  2. if the ball is out of the field (its centre more than a ball radius beyond the outer edge
-///     of the field lines, so the whole ball has crossed them, as in the rules), the estimate is
-///     reset to ambiguous: the seed ends the kick's retention there and says nothing more, and
-///     Susano leaves an out ball to the referee;
-///  3. if V_n <= V_stop, rates every robot (eq. (3)-(5)), takes each team's best (eq. (6)) and
-///     compares them (eq. (7));
-///  4. if V_n > V_stop, keeps the previous estimate: after a kick (eq. (8), the crossing of V_stop)
-///     until the ball leaves the field or V_n is no longer above V_stop. A fast ball that no
-///     crossing explains (the first updates, a ball back from out of the field) also keeps the
-///     previous estimate, which is then ambiguous.
-/// The filter starts at the first measured speed, so a ball already moving when the finder starts
-/// is not taken for a kick. An invisible ball changes nothing. Per-robot ratings are computed on
-/// every update with a visible ball, for annotations, even when eq. (7) is not applied.
-/// Allocation-free per update for up to kMaxRobotId + 1 robots per team.
+/// TDP section 2.2 as a per-tick filter: filter the speed, reset to ambiguous when the ball is out
+/// (FieldGeometry::ball_out), rate and compare while V_n <= V_stop, else keep the estimate
+/// (docs/ai.md section 3 has the details). Allocation-free per update.
 class PossessionFinder {
  public:
   explicit PossessionFinder(PossessionParams params = {});

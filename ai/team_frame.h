@@ -2,7 +2,7 @@
 // where our goal is always at -x, and back for the commands and annotations it sends out.
 #pragma once
 
-#include <Eigen/Core>
+#include "common/geometry.h"
 
 namespace susano::ai {
 
@@ -15,8 +15,8 @@ class TeamFrame {
   bool flipped() const { return flip_; }
 
   /// A position or a velocity.
-  Eigen::Vector2d to_team(const Eigen::Vector2d& field) const { return flip_ ? -field : field; }
-  Eigen::Vector2d to_field(const Eigen::Vector2d& team) const { return flip_ ? -team : team; }
+  Vec2 to_team(const Vec2& field) const { return flip_ ? -field : field; }
+  Vec2 to_field(const Vec2& team) const { return flip_ ? -team : team; }
   /// A heading [rad], normalised to (-pi, pi].
   double to_team(double field_angle) const;
   double to_field(double team_angle) const;

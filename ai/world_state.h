@@ -6,16 +6,13 @@
 #include <optional>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "common/ball_model.h"
 #include "common/field_geometry.h"
+#include "common/geometry.h"
 #include "common/ids.h"
 #include "common/referee_situation.h"
 
 namespace susano::ai {
-
-using Vec2 = Eigen::Vector2d;
 
 /// The ball as the tracker estimates it (team frame).
 struct TrackedBall {
@@ -42,8 +39,8 @@ struct TrackedRobot {
 struct WorldState {
   double time = 0.0;  // [s] of the observation
   TeamColor own_color = TeamColor::kBlue;
-  FieldGeometry field;        // from the geometry packet, else the Division B preset
-  BallModelParams ball_model; // from the geometry packet's models, else erforce_field
+  FieldGeometry field;         // from the geometry packet, else the Division B preset
+  BallModelParams ball_model;  // from the geometry packet's models, else erforce_field
   TrackedBall ball;
   std::vector<TrackedRobot> ours;
   std::vector<TrackedRobot> theirs;

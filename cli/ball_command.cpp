@@ -2,7 +2,6 @@
 // Lines, so that teams can compare the ball model with their own field recordings.
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 
 #include "cli/command.h"
@@ -18,8 +17,8 @@ namespace {
 constexpr double kOutputInterval = 0.01;
 // The longest roll anyone needs: a 6.5 m/s kick stops after about 13 s with the default model.
 constexpr double kDefaultDuration = 30.0;
-// Speeds above this [m/s] are far beyond any SSL kicker; the simulator rejects them anyway.
-constexpr double kMaxSpeed = 20.0;
+// Speeds above this [m/s] are far beyond any SSL kicker: the simulator's teleport limit.
+constexpr double kMaxSpeed = sim::Simulator::kMaxTeleportSpeed;
 
 struct BallOptions {
   double speed = 0.0;                  // [m/s] 3D kick speed
@@ -52,16 +51,15 @@ int run_ball(const BallOptions& options) {
   const Division division = *division_from_string(options.division);
   sim::SimConfig config = sim::SimConfig::for_division(division);
   config.ball_model = *ball_model_preset(options.model);
-  const Eigen::Vector2d from = parse_point(options.from, "--from");
-  const FieldGeometry& g = config.geometry;
-  if (std::abs(from.x()) > g.carpet_half_length() || std::abs(from.y()) > g.carpet_half_width()) {
+  const Vec2 from = parse_point(options.from, "--from");
+  if (!config.geometry.playing_area().contains(from)) {
     throw CLI::ValidationError("--from", "the point " + options.from + " is outside the Division " +
                                              options.division + " field walls");
   }
 
   sim::Simulator simulator(config);
-  const double angle = options.angle * std::numbers::pi / 180.0;
-  const double direction = options.direction * std::numbers::pi / 180.0;
+  const double angle = to_radians(options.angle);
+  const double direction = to_radians(options.direction);
   const double v_xy = options.speed * std::cos(angle);
   sim::BallTeleport kick;
   kick.x = from.x();

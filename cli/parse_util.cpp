@@ -48,7 +48,7 @@ const CLI::Validator& unsigned_integer() {
   return validator;
 }
 
-Eigen::Vector2d parse_point(const std::string& text, const std::string& flag) {
+Vec2 parse_point(const std::string& text, const std::string& flag) {
   const auto comma = text.find(',');
   double x = 0.0, y = 0.0;
   if (comma == std::string::npos || !parse_double(std::string_view(text).substr(0, comma), x) ||

@@ -4,7 +4,8 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <Eigen/Core>
+
+#include "common/geometry.h"
 
 namespace susano::cli {
 
@@ -17,7 +18,7 @@ const CLI::Validator& finite_number();
 const CLI::Validator& unsigned_integer();
 
 /// Parses "X,Y" (metres) into a point; throws CLI::ValidationError naming `flag` otherwise.
-Eigen::Vector2d parse_point(const std::string& text, const std::string& flag);
+Vec2 parse_point(const std::string& text, const std::string& flag);
 
 /// Parses "WxH" into a width and height in pixels; throws CLI::ValidationError naming `flag`.
 std::pair<int, int> parse_size(const std::string& text, const std::string& flag);

@@ -66,7 +66,7 @@ class ObservedWorld {
 
   TeamColor own_color_;
   std::vector<const SSL_DetectionFrame*> frames_;  // this tick's latest frame per camera
-  std::array<RobotSum, kMaxRobotId + 1> sums_{};   // per pattern id, reused every tick
+  std::array<RobotSum, kRobotIdsPerTeam> sums_{};  // per pattern id, reused every tick
   std::vector<SeenRobot> merged_;                  // scratch, swapped with own_ / opponents_
   double time_ = 0.0;
   FieldGeometry field_ = FieldGeometry::division_b();

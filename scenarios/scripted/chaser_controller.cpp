@@ -75,11 +75,16 @@ Eigen::Vector2d ChaserController::clear_of_placement(const SeenRobot& robot,
   return target;
 }
 
-RobotCommand ChaserController::place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
-                                          const Eigen::Vector2d& target) const {
+MotionLimits ChaserController::placement_motion() const {
   MotionLimits gentle = params_.motion;
   gentle.max_speed = params_.placement_speed;
   gentle.braking = params_.placement_braking;
+  return gentle;
+}
+
+RobotCommand ChaserController::place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                                          const Eigen::Vector2d& target) const {
+  const MotionLimits gentle = placement_motion();
   RobotCommand c;
   c.id = robot.id.id;
   const Eigen::Vector2d to_target = target - ball;
@@ -103,9 +108,7 @@ RobotCommand ChaserController::place_ball(const SeenRobot& robot, const Eigen::V
   c.dribbler_speed = params_.placement_dribbler_rpm;
   const Eigen::Vector2d behind_ball = ball - direction * (kBallOnFront + params_.approach_distance);
   const FieldGeometry& field = world_.field();
-  const bool room_behind =
-      std::abs(behind_ball.x()) < field.carpet_half_length() - field.max_robot_radius &&
-      std::abs(behind_ball.y()) < field.carpet_half_width() - field.max_robot_radius;
+  const bool room_behind = field.playing_area().contains(behind_ball, -field.max_robot_radius);
   if (!room_behind) return pull_ball(robot, ball, target);
   if (lined_up) {
     c.move = move_to(robot, target - direction * kBallOnFront, heading, gentle);
@@ -127,9 +130,7 @@ RobotCommand ChaserController::pull_ball(const SeenRobot& robot, const Eigen::Ve
                                          const Eigen::Vector2d& target) const {
   // No room behind the ball (against a wall): grab it facing it and back away with it, speeding
   // up no harder than the dribbler's grip allows.
-  MotionLimits gentle = params_.motion;
-  gentle.max_speed = params_.placement_speed;
-  gentle.braking = params_.placement_braking;
+  const MotionLimits gentle = placement_motion();
   RobotCommand c;
   c.id = robot.id.id;
   c.dribbler_speed = params_.placement_dribbler_rpm;
@@ -160,7 +161,7 @@ RobotCommand ChaserController::hold_position(const SeenRobot& robot, Eigen::Vect
                                              double speed) const {
   MotionLimits limits = params_.motion;
   limits.max_speed = std::min(limits.max_speed, speed);
-  target = inside_field(world_.field(), target, world_.field().max_robot_radius);
+  target = world_.field().field_area().clamp_inside(target, world_.field().max_robot_radius);
   if (world_.ball() && world_.situation() != GameSituation::kRunning) {
     // Outside running play the ball is out of bounds for everyone but the kicker.
     target = route_around(robot.position, target, world_.ball()->position,

@@ -42,6 +42,8 @@ class ChaserController : public Controller {
   RobotCommand kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                  const Eigen::Vector2d& aim) const;
   RobotCommand keeper(const SeenRobot& robot) const;
+  /// The gentle motion limits of ball placement (placement_speed, placement_braking).
+  MotionLimits placement_motion() const;
   RobotCommand place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
                           const Eigen::Vector2d& target) const;
   RobotCommand pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,

@@ -61,10 +61,4 @@ Eigen::Vector2d route_around(const Eigen::Vector2d& from, const Eigen::Vector2d&
   return obstacle + unit_vector(angle_of(offset) + step) * radius * kClearance;
 }
 
-Eigen::Vector2d inside_field(const FieldGeometry& field, Eigen::Vector2d target, double margin) {
-  target.x() = std::clamp(target.x(), -field.half_length() + margin, field.half_length() - margin);
-  target.y() = std::clamp(target.y(), -field.half_width() + margin, field.half_width() - margin);
-  return target;
-}
-
 }  // namespace susano::scenarios

@@ -36,7 +36,4 @@ Eigen::Vector2d away_from(const Eigen::Vector2d& ball, const Eigen::Vector2d& ta
 Eigen::Vector2d route_around(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                              const Eigen::Vector2d& obstacle, double radius);
 
-/// A target inside the field lines, `margin` [m] in from them.
-Eigen::Vector2d inside_field(const FieldGeometry& field, Eigen::Vector2d target, double margin);
-
 }  // namespace susano::scenarios

@@ -271,6 +271,20 @@ TEST(PossessionFinder, BallOutOfTheFieldResets) {
   EXPECT_TRUE(finder.report().evaluated);
 }
 
+TEST(PossessionFinder, BallOutOverTheCornerAsTheRefereeJudgesIt) {
+  // FieldGeometry::ball_out is the referee's rule: 0.8 ball radii beyond both the goal line and
+  // the touch line the ball is out (1.13 radii from the lines' corner), 0.6 radii beyond both it
+  // is in (0.85 radii).
+  PossessionFinder finder;
+  const FieldGeometry field = FieldGeometry::division_b();
+  const Vec2 corner = field.field_with_lines().max;
+  const double r = field.ball_radius;
+  finder.update(world_with_ball(corner + Vec2(0.6 * r, 0.6 * r)));
+  EXPECT_FALSE(finder.report().ball_out);
+  finder.update(world_with_ball(corner + Vec2(0.8 * r, 0.8 * r)));
+  EXPECT_TRUE(finder.report().ball_out);
+}
+
 TEST(PossessionFinder, InvisibleBallKeepsEverything) {
   PossessionFinder finder;
   WorldState w = world_with_ball(Vec2(0.0, 0.0));

@@ -226,6 +226,19 @@ TEST(BallCommand, Direction90MovesAlongPlusY) {
   expect_stop_matches_model(*output, 2.0, ball_presets::erforce_field());
 }
 
+TEST(BallCommand, TheMaximumSpeedIsAcceptedInEveryDirection) {
+  // 20 m/s is the largest speed --speed takes; split into components the simulator must not find
+  // it a rounding error above its limit of 20 (it once refused --speed 20 --direction 20).
+  for (const char* direction : {"20", "45", "-135"}) {
+    for (const char* angle : {"0", "30"}) {
+      const auto output = run_ball(
+          {"--speed", "20", "--direction", direction, "--angle", angle, "--duration", "0.02"});
+      ASSERT_TRUE(output) << "--direction " << direction << " --angle " << angle;
+      EXPECT_GE(output->lines.size(), 2u);
+    }
+  }
+}
+
 TEST(BallCommand, FromAndDiagonalDirection) {
   const double direction = deg_to_rad(-135.0);
   const auto output = run_ball({"--speed", "1.5", "--direction", "-135", "--from", "-1.5,0.25"});

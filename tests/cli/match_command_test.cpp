@@ -134,7 +134,7 @@ TEST(MatchCommand, SameSeedGivesTheSameTraceHashAndTrace) {
   EXPECT_EQ((*a)["trace_hash"], (*b)["trace_hash"]);
   EXPECT_EQ((*a)["score"], (*b)["score"]);
   EXPECT_EQ((*a)["events"], (*b)["events"]);
-  // Bit for bit (ARCHITECTURE.md): the traces themselves are identical.
+  // Bit for bit (docs/architecture.md, "Determinism"): the traces themselves are identical.
   const std::string first_trace = read_text_file(first);
   EXPECT_FALSE(first_trace.empty());
   EXPECT_TRUE(first_trace == read_text_file(second)) << "the two traces differ";
