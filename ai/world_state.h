@@ -6,16 +6,13 @@
 #include <optional>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "common/ball_model.h"
 #include "common/field_geometry.h"
+#include "common/geometry.h"
 #include "common/ids.h"
 #include "common/referee_situation.h"
 
 namespace susano::ai {
-
-using Vec2 = Eigen::Vector2d;
 
 /// The ball as the tracker estimates it (team frame), predicted to the observation's time.
 struct TrackedBall {

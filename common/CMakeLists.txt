@@ -19,6 +19,7 @@ add_library(susano_common
   geometry.cpp
   json_writer.cpp
   line_file.cpp
+  number_checks.cpp
   referee_situation.cpp
   trace.cpp
 )
