@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/referee/game_events.h"
+#include "sim/referee/stage_rules.h"
 
 namespace susano::sim {
 
@@ -20,6 +21,9 @@ constexpr double kPartialInsideTolerance = 0.02;
 /// A defender this close to an attacker [m] (beyond touching) is being pushed, and its touch in
 /// the own defense area is not its fault (TIGERs: 10 mm).
 constexpr double kPushedGap = 0.01;
+/// Ball velocities kept for the penalty detector: enough for its window at any vision rate.
+constexpr std::size_t kPenaltyVelocitySamples = 64;
+constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
 
 int slot(RobotId id) {
   return static_cast<int>(id.team) * kSlotsPerTeam + static_cast<int>(std::min(id.id, kMaxRobotId));
@@ -68,8 +72,11 @@ AutoRef::AutoRef(const RefereeConfig& config)
     : config_(config),
       robot_radius_(config.geometry.max_robot_radius),
       stop_speed_reported_(kSlots, false),
+      crash_cooldown_until_(kSlots, 0.0),
       dribble_start_(kSlots),
-      interference_since_(kSlots) {}
+      interference_(kSlots) {
+  penalty_ball_velocities_.reserve(kPenaltyVelocitySamples);
+}
 
 std::optional<RobotId> AutoRef::last_touch() const {
   if (!last_touch_) return std::nullopt;
@@ -113,15 +120,22 @@ void AutoRef::update(const AutorefView& view, const BallState& ball,
   }
   track_touches(ball, events);
   detect_ball_left_field(view, ball, robots, out);
+  // Susano: no fouls in the breaks (robots change ends) nor after the game; the GC's autorefs
+  // judge only what happens while a match stage is played.
+  if (is_paused_stage(view.stage) || view.stage == Referee_Stage_POST_GAME) {
+    std::erase_if(out, [this](const GameEvent& e) { return !enabled(e.type()); });
+    return;
+  }
   detect_stop_speed(view, robots, out);
   detect_defender_too_close(view, ball, robots, out);
   detect_defense_area_distance(view, ball, robots, out);
   detect_defense_area_touches(view, robots, events, out);
   detect_crashes(view, events, out);
   detect_kick_speed(view, events, out);
-  detect_double_touch(view, ball, robots, events, out);
+  detect_double_touch(view, robots, events, out);
   detect_dribbling(view, ball, robots, out);
   detect_placement(view, ball, robots, out);
+  detect_penalty_save(view, ball, out);
   std::erase_if(out, [this](const GameEvent& e) { return !enabled(e.type()); });
 }
 
@@ -142,6 +156,7 @@ void AutoRef::on_phase_change(const AutorefView& view, GamePhase previous, const
   }
   // Double touch (rules 8.2).
   if (phase == GamePhase::kKickoff || phase == GamePhase::kFreeKick) {
+    restart_spot_ = ball.position;
     kicker_.reset();
     kicker_separated_ = false;
     double_touch_armed_ = false;
@@ -156,7 +171,10 @@ void AutoRef::on_phase_change(const AutorefView& view, GamePhase previous, const
   placement_start_ = view.time;
   placement_start_ball_ = ball.position;
   placement_reported_ = false;
-  std::fill(interference_since_.begin(), interference_since_.end(), std::nullopt);
+  std::fill(interference_.begin(), interference_.end(), InterferenceStay{});
+  // Penalty kick.
+  penalty_ball_velocities_.clear();
+  penalty_save_reported_ = false;
 }
 
 void AutoRef::track_touches(const BallState& ball, std::span<const SimEvent> events) {
@@ -298,7 +316,9 @@ void AutoRef::detect_defense_area_distance(const AutorefView& view, const BallSt
                                            std::span<const RobotState> robots,
                                            std::vector<GameEvent>& out) {
   // Rules 8.4.1 Robot Too Close To Opponent Defense Area: during STOP and free kicks before the
-  // ball is in play, after a 2 s grace.
+  // ball is in play, after a 2 s grace. The grace period is per team, not per robot, and starts
+  // again after a foul (there are no individual fouls per robot); the game controller halts
+  // after the second one.
   const GamePhase phase = view.state.phase;
   if (phase != GamePhase::kStop && phase != GamePhase::kFreeKick) return;
   if (view.time - phase_start_ < config_.rules.foul_grace_period) return;
@@ -308,7 +328,8 @@ void AutoRef::detect_defense_area_distance(const AutorefView& view, const BallSt
     const double distance =
         defense_area_distance(config_.geometry, opponent_side, r.position) - robot_radius_;
     if (distance >= limit) continue;
-    if (!cooled_down(GameEvent::ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA, slot(r.id), view.time)) {
+    if (!cooled_down(GameEvent::ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA, team_index(r.id.team),
+                     view.time)) {
       continue;
     }
     out.push_back(game_events::attacker_too_close_to_defense_area(r.id.team, r.id.id, r.position,
@@ -367,29 +388,32 @@ void AutoRef::detect_crashes(const AutorefView& view, std::span<const SimEvent> 
                              std::vector<GameEvent>& out) {
   // Rules 8.4.2 Crashing: the relative speed along the centre line at the moment of collision
   // (from the simulator's contact) above 1.5 m/s is a foul of the faster robot; with speeds
-  // differing by less than 0.3 m/s both are at fault.
+  // differing by less than 0.3 m/s both are at fault. As the TIGERs autoref judges it: at most
+  // one crash per update, and both robots of a crash are not judged again for the grace period
+  // (the rules' 2 s before a non-stopping foul is raised again).
   const GamePhase phase = view.state.phase;
   if (phase == GamePhase::kHalt || phase == GamePhase::kTimeout) return;
   for (const SimEvent& e : events) {
     if (e.type != SimEventType::kRobotCollision || e.robot.team == e.other.team) continue;
     const double crash_speed = e.robot_speed + e.other_speed;
     if (crash_speed <= config_.rules.crash_speed) continue;
-    const int key =
-        std::min(slot(e.robot), slot(e.other)) * kSlots + std::max(slot(e.robot), slot(e.other));
+    double& robot_until = crash_cooldown_until_[slot(e.robot)];
+    double& other_until = crash_cooldown_until_[slot(e.other)];
+    if (view.time < robot_until || view.time < other_until) continue;
+    robot_until = other_until = view.time + config_.rules.foul_grace_period;
     const double diff = e.robot_speed - e.other_speed;
     if (std::abs(diff) < config_.rules.crash_drawn_speed_difference) {
-      if (!cooled_down(GameEvent::BOT_CRASH_DRAWN, key, view.time)) continue;
       const RobotId yellow = e.robot.team == TeamColor::kYellow ? e.robot : e.other;
       const RobotId blue = e.robot.team == TeamColor::kBlue ? e.robot : e.other;
       out.push_back(game_events::bot_crash_drawn(yellow.id, blue.id, e.position, crash_speed,
                                                  std::abs(diff)));
-      continue;
+      return;
     }
-    if (!cooled_down(GameEvent::BOT_CRASH_UNIQUE, key, view.time)) continue;
     const RobotId violator = diff > 0.0 ? e.robot : e.other;
     const RobotId victim = diff > 0.0 ? e.other : e.robot;
     out.push_back(game_events::bot_crash_unique(violator.team, violator.id, victim.id, e.position,
                                                 crash_speed, std::abs(diff)));
+    return;
   }
 }
 
@@ -404,11 +428,11 @@ void AutoRef::detect_kick_speed(const AutorefView& view, std::span<const SimEven
   }
 }
 
-void AutoRef::detect_double_touch(const AutorefView& view, const BallState& ball,
-                                  std::span<const RobotState> robots,
+void AutoRef::detect_double_touch(const AutorefView& view, std::span<const RobotState> robots,
                                   std::span<const SimEvent> events, std::vector<GameEvent>& out) {
   // Rules 8.2: after a kickoff or free kick the kicker must not touch the ball again before
-  // another robot did; staying in contact after the ball is in play counts too.
+  // another robot did; staying in contact after the ball is in play counts too. The free kick
+  // for the other team is taken from the same ball position (rules 8.2), the spot of the kick.
   const GamePhase phase = view.state.phase;
   if (phase == GamePhase::kKickoff || phase == GamePhase::kFreeKick) {
     for (const SimEvent& e : events) {
@@ -430,7 +454,7 @@ void AutoRef::detect_double_touch(const AutorefView& view, const BallState& ball
     if (kicker_separated_) {
       double_touch_reported_ = true;
       out.push_back(
-          game_events::attacker_double_touched_ball(kicker_->team, kicker_->id, ball.position));
+          game_events::attacker_double_touched_ball(kicker_->team, kicker_->id, restart_spot_));
       return;
     }
   }
@@ -442,7 +466,7 @@ void AutoRef::detect_double_touch(const AutorefView& view, const BallState& ball
   if (!kicker_separated_) {
     double_touch_reported_ = true;
     out.push_back(
-        game_events::attacker_double_touched_ball(kicker_->team, kicker_->id, ball.position));
+        game_events::attacker_double_touched_ball(kicker_->team, kicker_->id, restart_spot_));
   }
 }
 
@@ -482,20 +506,24 @@ void AutoRef::detect_placement(const AutorefView& view, const BallState& ball,
   const double elapsed = view.time - placement_start_;
 
   // Rules 8.4.3 Ball Placement Interference: the other team keeps 0.5 from the line between
-  // ball and target; more than 2 s inside is a foul.
+  // ball and target; more than 2 s inside is a foul. As the TIGERs autoref judges it, a robot is
+  // reported once per stay in the area (it must leave before it can interfere again), and as
+  // for every foul while the ball is out of play, once per team in the grace period.
   const double interference_limit = rules.placement_interference_distance + robot_radius_;
   for (const RobotState& r : robots) {
-    auto& since = interference_since_[slot(r.id)];
+    InterferenceStay& stay = interference_[slot(r.id)];
     if (r.id.team == placing ||
         segment_distance(r.position, ball.position, target) >= interference_limit) {
-      since.reset();
+      stay = InterferenceStay{};
       continue;
     }
-    if (!since) since = view.time;
-    if (view.time - *since > rules.foul_grace_period) {
-      since = view.time;
-      out.push_back(game_events::bot_interfered_placement(r.id.team, r.id.id, r.position));
+    if (!stay.since) stay.since = view.time;
+    if (stay.reported || view.time - *stay.since <= rules.foul_grace_period) continue;
+    if (!cooled_down(GameEvent::BOT_INTERFERED_PLACEMENT, team_index(r.id.team), view.time)) {
+      continue;
     }
+    stay.reported = true;
+    out.push_back(game_events::bot_interfered_placement(r.id.team, r.id.id, r.position));
   }
 
   // Rules 5.2: success when the ball is stationary within 0.15 of the target and robots keep
@@ -514,6 +542,35 @@ void AutoRef::detect_placement(const AutorefView& view, const BallState& ball,
   placement_reported_ = true;
   out.push_back(game_events::placement_succeeded(placing, elapsed, remaining,
                                                  (ball.position - placement_start_ball_).norm()));
+}
+
+void AutoRef::detect_penalty_save(const AutorefView& view, const BallState& ball,
+                                  std::vector<GameEvent>& out) {
+  // Rules 5.3.5: no goal when the keeper touches the ball so that its direction turns by at least
+  // 90 degrees. As the TIGERs autoref judges it: over a short window the ball stopped or turned
+  // by that much, and a defender touched it last.
+  if (view.state.phase != GamePhase::kPenalty || !view.state.team || penalty_save_reported_) {
+    return;
+  }
+  auto& samples = penalty_ball_velocities_;
+  const double window = config_.penalty_save_window;
+  std::erase_if(samples, [&](const BallVelocitySample& s) { return view.time - s.time > window; });
+  if (samples.size() == kPenaltyVelocitySamples) samples.erase(samples.begin());
+  samples.push_back({view.time, ball.velocity});
+  if (!config_.geometry.in_field(ball.position)) return;
+  const Vec2& before = samples.front().velocity;
+  const Vec2& now = samples.back().velocity;
+  const double stopped = config_.ball_stopped_speed;
+  const bool stopped_now = before.norm() > stopped && now.norm() <= stopped;
+  const double turn_cos = std::cos(config_.rules.penalty_save_turn * kRadiansPerDegree);
+  const bool turned = before.norm() > stopped && now.norm() > stopped &&
+                      before.dot(now) <= turn_cos * before.norm() * now.norm();
+  if (!stopped_now && !turned) return;
+  const TeamColor defending = opponent(*view.state.team);
+  if (!last_touch_ || last_touch_->robot.team != defending) return;
+  penalty_save_reported_ = true;
+  out.push_back(game_events::penalty_kick_failed(*view.state.team, ball.position,
+                                                 "The keeper stopped or turned the ball"));
 }
 
 }  // namespace susano::sim

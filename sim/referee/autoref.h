@@ -17,13 +17,16 @@
 #include "sim/referee/referee_config.h"
 #include "sim/sim_event.h"
 #include "ssl_gc_game_event.pb.h"
+#include "ssl_gc_referee_message.pb.h"
 
 namespace susano::sim {
 
 /// What the game controller tells the automatic referee each update (the referee message and the
 /// game state, as a real autoref reads them).
 struct AutorefView {
-  double time = 0.0;                  // [s] simulated time of this update
+  double time = 0.0;  // [s] simulated time of this update
+  /// The match stage: no fouls are judged in the breaks and after the game.
+  Referee_Stage stage = Referee_Stage_NORMAL_FIRST_HALF;
   GameState state;                    // phase and the team it is for
   std::uint32_t command_counter = 0;  // changes with every new command
   bool blue_on_positive_half = false;
@@ -68,13 +71,14 @@ class AutoRef {
                       std::vector<GameEvent>& out);
   void detect_kick_speed(const AutorefView& view, std::span<const SimEvent> events,
                          std::vector<GameEvent>& out);
-  void detect_double_touch(const AutorefView& view, const BallState& ball,
-                           std::span<const RobotState> robots, std::span<const SimEvent> events,
-                           std::vector<GameEvent>& out);
+  void detect_double_touch(const AutorefView& view, std::span<const RobotState> robots,
+                           std::span<const SimEvent> events, std::vector<GameEvent>& out);
   void detect_dribbling(const AutorefView& view, const BallState& ball,
                         std::span<const RobotState> robots, std::vector<GameEvent>& out);
   void detect_placement(const AutorefView& view, const BallState& ball,
                         std::span<const RobotState> robots, std::vector<GameEvent>& out);
+  void detect_penalty_save(const AutorefView& view, const BallState& ball,
+                           std::vector<GameEvent>& out);
 
   /// True (and remembers `time`) when the foul `type` with `key` was not reported within the
   /// rules' grace period (rules 8.4.2, 8.4.3).
@@ -106,7 +110,11 @@ class AutoRef {
   // Stop speed: robots already reported in this stoppage, by slot (team * 16 + id).
   std::vector<bool> stop_speed_reported_;
 
+  // Crashes: until when [s] each robot, by slot, is not judged for another crash.
+  std::vector<double> crash_cooldown_until_;
+
   // Double touch after a kickoff or free kick.
+  Vec2 restart_spot_ = Vec2::Zero();  // [m] ball at the start of the kickoff or free kick
   std::optional<RobotId> kicker_;
   bool kicker_separated_ = false;
   bool double_touch_armed_ = false;
@@ -119,7 +127,20 @@ class AutoRef {
   double placement_start_ = 0.0;              // [s]
   Vec2 placement_start_ball_ = Vec2::Zero();  // [m]
   bool placement_reported_ = false;
-  std::vector<std::optional<double>> interference_since_;  // [s] by slot
+  /// One robot's stay in the area it must keep clear during the opponent's placement.
+  struct InterferenceStay {
+    std::optional<double> since;  // [s] the robot entered the area
+    bool reported = false;        // this stay was reported already
+  };
+  std::vector<InterferenceStay> interference_;  // by slot
+
+  // Penalty kick: the ball's recent velocities, to see the keeper stop or turn it back.
+  struct BallVelocitySample {
+    double time = 0.0;             // [s]
+    Vec2 velocity = Vec2::Zero();  // [m/s]
+  };
+  std::vector<BallVelocitySample> penalty_ball_velocities_;  // oldest first, bounded
+  bool penalty_save_reported_ = false;
 };
 
 }  // namespace susano::sim

@@ -137,8 +137,17 @@ std::optional<Vec2> placement_position_for_event(const GameEvent& event,
     // invalid goal places the ball for the goal kick itself (rules 7).
     case GameEvent::POSSIBLE_GOAL:
     case GameEvent::INVALID_GOAL:
-    case GameEvent::PENALTY_KICK_FAILED:
       return goal_kick_at("location");
+    case GameEvent::PENALTY_KICK_FAILED: {
+      // Rules 5.3.5: a goal kick for the defending team, so at the goal the attacker shot at
+      // (on the side of the touch line nearer the ball), wherever the ball went after the kick.
+      const auto attacker = event_team(event);
+      if (!attacker) return goal_kick_at("location");
+      const double y = event_vector(event, "location").value_or(Vec2::Zero()).y();
+      const int attacked_side =
+          on_positive_half(*attacker, blue_on_positive_half) ? kNegativeSide : kPositiveSide;
+      return goal_line_restart_position({attacked_side * g.half_length(), y}, true, g, r);
+    }
     default:
       // Non-stopping fouls, fouls while the ball is out of play, placement results, cards.
       return current;

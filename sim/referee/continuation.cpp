@@ -17,6 +17,13 @@ namespace {
 /// (GC placementSucceededRecently).
 constexpr double kRecentPlacement = 1.0;
 
+// What a team does wrong when it keeps the game from going on.
+constexpr const char* kTooManyRobots = "more robots on the field than allowed";
+constexpr const char* kTooCloseToBall = "robots closer than 0.5 m to the ball";
+constexpr const char* kNotInOwnHalf = "robots not in their own half for the kickoff";
+constexpr const char* kKeeperNotOnGoalLine = "the keeper is not on its goal line for the penalty";
+constexpr const char* kNotBehindBall = "robots not behind the ball for the penalty";
+
 }  // namespace
 
 void RefereeEngine::continue_game() {
@@ -73,29 +80,47 @@ void RefereeEngine::continue_from_stop() {
     }
   }
   if (!next_command_) return;  // the GC waits for the operator
-  const bool ready = ready_after_preparation(stop_issues());
-  // Susano: do not wait for ever for robots that do not clear the ball (rules 5.1.2: the GC
-  // waits up to 10 s).
-  const bool timed_out = time_ - command_time_ >= config_.stop_timeout &&
-                         !(placement_pos_ && placement_required_now() && !kickoff_or_penalty);
-  if (ready || timed_out) pending_.emplace_back(*next_command_);
+  const ContinuationIssues issues = stop_issues();
+  const bool ready = ready_after_preparation(issues.any);
+  // While the referee still has to place the ball, the teams are not to blame for waiting.
+  const bool placing = placement_pos_ && placement_required_now() && !kickoff_or_penalty;
+  if (ready || (!placing && gave_up_waiting(issues))) pending_.emplace_back(*next_command_);
 }
 
 void RefereeEngine::continue_from_prepare() {
-  const bool issues = command_.type == CommandType::kKickoff ? kickoff_issues() : penalty_issues();
-  const bool ready = ready_after_preparation(issues);
-  // Susano: after the preparation timeout the kick may be taken anyway.
-  const bool timed_out = time_ - command_time_ >= config_.prepare_timeout;
-  if (ready || timed_out) pending_.emplace_back(Command{CommandType::kNormalStart, std::nullopt});
+  const ContinuationIssues issues =
+      command_.type == CommandType::kKickoff ? kickoff_issues() : penalty_issues();
+  const bool ready = ready_after_preparation(issues.any);
+  if (ready || gave_up_waiting(issues)) {
+    pending_.emplace_back(Command{CommandType::kNormalStart, std::nullopt});
+  }
 }
 
-bool RefereeEngine::stop_issues() const {
+bool RefereeEngine::gave_up_waiting(const ContinuationIssues& issues) {
+  // The GC waits for legal positions as long as the operator lets it; headless, not longer than
+  // not_ready_timeout. Then the teams that keep the game from going on are booked for
+  // unsporting behaviour (rules 8.3: not following procedures, like not keeping the distance to
+  // the ball in STOP or not taking the positions of a penalty kick).
+  const double waited = time_ - command_time_;
+  if (waited < config_.not_ready_timeout) return false;
+  for (const TeamColor team : kTeamColors) {
+    const char* reason = issues.team_reason[static_cast<int>(team)];
+    if (reason == nullptr) continue;
+    pending_.emplace_back(game_events::unsporting_behavior_minor(
+        team, "Not ready after " + std::to_string(static_cast<int>(waited)) + " s of " +
+                  Referee_Command_Name(to_proto(command_)) + ": " + reason));
+  }
+  return true;
+}
+
+RefereeEngine::ContinuationIssues RefereeEngine::stop_issues() const {
   // GC readyToContinueFromStop.
+  ContinuationIssues issues;
   const FieldGeometry& g = config_.geometry;
   for (const TeamColor team : kTeamColors) {
     const int on_field = static_cast<int>(std::count_if(
         robots_.begin(), robots_.end(), [&](const RobotState& r) { return r.id.team == team; }));
-    if (on_field > team_state(team).max_allowed_bots) return true;
+    if (on_field > team_state(team).max_allowed_bots) issues.blame(team, kTooManyRobots);
   }
   const double radius =
       config_.rules.stop_ball_distance + g.max_robot_radius - config_.distance_tolerance;
@@ -105,40 +130,45 @@ bool RefereeEngine::stop_issues() const {
     // Before a free kick only the defenders must keep away, so that the kicker may wait next to
     // a placed ball.
     if (only_defenders && r.id.team == *next_command_->team) continue;
-    if ((r.position - ball_.position).norm() < radius) return true;
+    if ((r.position - ball_.position).norm() < radius) issues.blame(r.id.team, kTooCloseToBall);
   }
   if (placement_pos_ &&
       (ball_.position - *placement_pos_).norm() > config_.rules.placement_not_required_distance) {
-    return true;
+    issues.any = true;
   }
   if (std::abs(ball_.position.x()) > g.half_length() ||
       std::abs(ball_.position.y()) > g.half_width()) {
-    return true;
+    issues.any = true;
   }
-  return ball_.velocity.norm() >= config_.ball_steady_speed;
+  if (ball_.velocity.norm() >= config_.ball_steady_speed) issues.any = true;
+  return issues;
 }
 
-bool RefereeEngine::kickoff_issues() const {
+RefereeEngine::ContinuationIssues RefereeEngine::kickoff_issues() const {
   // GC readyToContinueKickoff: ball in the centre circle, every robot in its own half.
+  ContinuationIssues issues;
   const FieldGeometry& g = config_.geometry;
-  if (ball_.position.norm() > g.center_circle_radius) return true;
+  if (ball_.position.norm() > g.center_circle_radius) issues.any = true;
   const double r = g.max_robot_radius;
   for (const RobotState& robot : robots_) {
     const bool positive = (robot.id.team == TeamColor::kBlue) == blue_on_positive_half_;
-    if (positive ? robot.position.x() < r : robot.position.x() > -r) return true;
+    if (positive ? robot.position.x() < r : robot.position.x() > -r) {
+      issues.blame(robot.id.team, kNotInOwnHalf);
+    }
   }
-  return false;
+  return issues;
 }
 
-bool RefereeEngine::penalty_issues() const {
+RefereeEngine::ContinuationIssues RefereeEngine::penalty_issues() const {
   // GC readyToContinuePenalty: ball on the mark, keeper in its goal, everybody else 1 m behind
   // the ball but one attacker.
-  if (!command_.team) return false;
+  ContinuationIssues issues;
+  if (!command_.team) return issues;
   const FieldGeometry& g = config_.geometry;
   const TeamColor attacker = *command_.team;
   const TeamColor keeper_team = opponent(attacker);
   const Vec2 mark = penalty_kick_position(attacker, blue_on_positive_half_, g);
-  if ((ball_.position - mark).norm() > config_.rules.placement_tolerance) return true;
+  if ((ball_.position - mark).norm() > config_.rules.placement_tolerance) issues.any = true;
   const bool keeper_positive = (keeper_team == TeamColor::kBlue) == blue_on_positive_half_;
   const int goal_side = keeper_positive ? 1 : -1;
   const std::uint32_t keeper_id = team_state(keeper_team).goalkeeper;
@@ -146,11 +176,11 @@ bool RefereeEngine::penalty_issues() const {
   for (const RobotState& r : robots_) {
     if (r.id == RobotId{keeper_team, keeper_id}) keeper = &r;
   }
-  if (keeper == nullptr) return true;
   const Vec2 goal = g.goal_center(goal_side);
-  if (std::abs(keeper->position.x() - goal.x()) > g.max_robot_radius ||
-      std::abs(keeper->position.y() - goal.y()) > g.goal_width / 2.0) {
-    return true;
+  // A team may play without a keeper (rules 4.3.5: a keeper id not on the field).
+  if (keeper != nullptr && (std::abs(keeper->position.x() - goal.x()) > g.max_robot_radius ||
+                            std::abs(keeper->position.y() - goal.y()) > g.goal_width / 2.0)) {
+    issues.blame(keeper_team, kKeeperNotOnGoalLine);
   }
   int attackers_in_front = 0;
   for (const RobotState& r : robots_) {
@@ -159,10 +189,13 @@ bool RefereeEngine::penalty_issues() const {
     const bool is_behind = keeper_positive ? r.position.x() < ball_.position.x() - behind
                                            : r.position.x() > ball_.position.x() + behind;
     if (is_behind) continue;
-    if (r.id.team == keeper_team || attackers_in_front >= 1) return true;
+    if (r.id.team == keeper_team || attackers_in_front >= 1) {
+      issues.blame(r.id.team, kNotBehindBall);
+      continue;
+    }
     ++attackers_in_front;
   }
-  return false;
+  return issues;
 }
 
 bool RefereeEngine::placement_required_now() const {

@@ -94,7 +94,7 @@ GameEvent goal(GameEvent::Type type, const GoalInfo& info) {
   d->set_by_team(to_proto(info.by_team));
   if (info.kicking_team) d->set_kicking_team(to_proto(*info.kicking_team));
   if (info.kicking_bot) d->set_kicking_bot(*info.kicking_bot);
-  set(d->mutable_location(), info.location);
+  if (info.location) set(d->mutable_location(), *info.location);
   if (info.kick_location) set(d->mutable_kick_location(), *info.kick_location);
   d->set_max_ball_height(f(info.max_ball_height));
   d->set_num_robots_by_team(info.num_robots_by_team);
@@ -285,6 +285,18 @@ GameEvent multiple_cards(TeamColor by_team) {
   GameEvent e = typed(GameEvent::MULTIPLE_CARDS);
   e.mutable_multiple_cards()->set_by_team(to_proto(by_team));
   return e;
+}
+
+GameEvent unsporting_behavior_minor(TeamColor by_team, std::string_view reason) {
+  GameEvent e = typed(GameEvent::UNSPORTING_BEHAVIOR_MINOR);
+  auto* d = e.mutable_unsporting_behavior_minor();
+  d->set_by_team(to_proto(by_team));
+  d->set_reason(std::string(reason));
+  return e;
+}
+
+bool is_awarded_goal(const GameEvent& event) {
+  return event.type() == GameEvent::GOAL && event.has_goal() && !event.goal().has_location();
 }
 
 }  // namespace game_events

@@ -35,7 +35,7 @@ struct GoalInfo {
   TeamColor by_team = TeamColor::kBlue;   // the team that scored (attacks this goal)
   std::optional<TeamColor> kicking_team;  // the team that touched the ball last
   std::optional<std::uint32_t> kicking_bot;
-  Vec2 location = Vec2::Zero();                     // [m] where the ball entered
+  std::optional<Vec2> location;                     // [m] where the ball entered (unset: awarded)
   std::optional<Vec2> kick_location;                // [m] where it was touched last
   double max_ball_height = 0.0;                     // [m] since the last touch
   std::uint32_t num_robots_by_team = 0;             // robots of the scoring team on the field
@@ -44,6 +44,9 @@ struct GoalInfo {
 };
 /// GOAL or INVALID_GOAL (or POSSIBLE_GOAL).
 GameEvent goal(GameEvent::Type type, const GoalInfo& info);
+/// A GOAL the referee awarded rather than one scored: it has no location where the ball entered
+/// the goal (the GC awards a goal for a defender's foul during a penalty kick this way).
+bool is_awarded_goal(const GameEvent& event);
 
 GameEvent bot_too_fast_in_stop(TeamColor by_team, std::uint32_t by_bot, const Vec2& location,
                                double speed);
@@ -77,6 +80,8 @@ GameEvent penalty_kick_failed(TeamColor by_team, std::optional<Vec2> location,
 /// MULTIPLE_FOULS with the fouls that caused it.
 GameEvent multiple_fouls(TeamColor by_team, std::span<const GameEvent> caused);
 GameEvent multiple_cards(TeamColor by_team);
+/// UNSPORTING_BEHAVIOR_MINOR with the reason (a yellow card).
+GameEvent unsporting_behavior_minor(TeamColor by_team, std::string_view reason);
 
 }  // namespace game_events
 }  // namespace susano::sim

@@ -16,6 +16,9 @@ constexpr double kDivBFreeKickTimeout = 10.0;
 constexpr double kDivBNoProgressTimeout = 10.0;
 constexpr double kDivBKeeperHeldBallTimeout = 10.0;
 
+// The largest turn of the ball's direction [degree].
+constexpr double kMaxTurn = 180.0;
+
 bool positive(double v) {
   return std::isfinite(v) && v > 0.0;
 }
@@ -38,6 +41,8 @@ RefereeConfig RefereeConfig::for_division(Division division) {
   RefereeConfig c;
   c.geometry = FieldGeometry::for_division(division);
   c.rules = RuleParams::for_division(division);
+  // Rules 5.2: ball placement by the teams is mandatory in division A and optional in B.
+  c.automatic_ball_placement = division == Division::kB;
   return c;
 }
 
@@ -46,6 +51,12 @@ std::optional<std::string> RefereeConfig::validate() const {
   const std::pair<const char*, double> positives[] = {
       {"half_duration", half_duration},
       {"half_time_duration", half_time_duration},
+      {"extra_time_break_duration", extra_time_break_duration},
+      {"extra_half_duration", extra_half_duration},
+      {"extra_half_time_duration", extra_half_time_duration},
+      {"shootout_break_duration", shootout_break_duration},
+      {"not_ready_timeout", not_ready_timeout},
+      {"penalty_save_window", penalty_save_window},
       {"rules.stop_max_speed", r.stop_max_speed},
       {"rules.placement_time", r.placement_time},
       {"rules.placement_tolerance", r.placement_tolerance},
@@ -79,8 +90,8 @@ std::optional<std::string> RefereeConfig::validate() const {
       {"rules.free_kick_defense_area_offset", r.free_kick_defense_area_offset},
       {"rules.timeout_time", r.timeout_time},
       {"preparation_time", preparation_time},
-      {"prepare_timeout", prepare_timeout},
-      {"stop_timeout", stop_timeout},
+      {"extra_time_timeout_time", extra_time_timeout_time},
+      {"ball_stopped_speed", ball_stopped_speed},
       {"halt_resume_delay", halt_resume_delay},
       {"distance_tolerance", distance_tolerance},
       {"auto_placement_delay", auto_placement_delay},
@@ -92,6 +103,11 @@ std::optional<std::string> RefereeConfig::validate() const {
     }
   }
   if (r.fouls_per_yellow_card < 1) return std::string("rules.fouls_per_yellow_card must be >= 1");
+  if (!(r.penalty_save_turn > 0.0 && r.penalty_save_turn <= kMaxTurn)) {
+    return "rules.penalty_save_turn must be in (0, 180] degrees, got " +
+           std::to_string(r.penalty_save_turn);
+  }
+  if (shootout_attempts < 1) return std::string("shootout_attempts must be >= 1");
   if (r.placement_failures_limit < 1) {
     return std::string("rules.placement_failures_limit must be >= 1");
   }

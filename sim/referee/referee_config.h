@@ -51,6 +51,7 @@ struct RuleParams {
   double free_kick_timeout = 10.0;       // [s] free kick taken within: A 5, B 10 (rules 5.4)
   double penalty_timeout = 10.0;         // [s] penalty kick decided within (rules 5.3.5)
   double penalty_behind_distance = 1.0;  // [m] other robots behind the ball at a penalty (5.3.5)
+  double penalty_save_turn = 90.0;  // [degree] keeper turns the ball this much: no goal (5.3.5)
 
   // ---- goals (rules 7) ----
   double max_goal_ball_height = 0.15;  // [m] after the scoring team's last touch (rules 7)
@@ -89,8 +90,23 @@ struct RefereeConfig {
   RuleParams rules = RuleParams::for_division(Division::kB);
   double half_duration = 300.0;       // [s] playing time per half (rules 4.4.1)
   double half_time_duration = 300.0;  // [s] half-time break (rules 4.4.1)
+  /// An elimination game: a draw after the second half goes into overtime, a draw after
+  /// overtime into a penalty shoot-out (rules 4.4.1); otherwise the game ends after the second
+  /// half.
+  bool knockout = false;
+  double extra_time_break_duration = 300.0;  // [s] break before overtime (rules 4.4.1)
+  double extra_half_duration = 150.0;        // [s] playing time per overtime half (rules 4.4.1)
+  double extra_half_time_duration = 120.0;   // [s] overtime half-time break (rules 4.4.1)
+  double shootout_break_duration = 120.0;    // [s] break before the shoot-out (rules 4.4.1)
+  std::uint32_t extra_time_timeouts = 2;     // per team for overtime (rules 4.4.2)
+  double extra_time_timeout_time = 150.0;    // [s] per team for overtime (rules 4.4.2)
+  /// Penalty kicks each team takes in the shoot-out before it is decided kick by kick (rules
+  /// appendix A, shoot-out).
+  int shootout_attempts = 5;
   /// The simulator places the ball (the referee returns teleport requests), as
-  /// ssl-simulation-controller does; otherwise the teams place it (BALL_PLACEMENT_*).
+  /// ssl-simulation-controller does; otherwise the teams place it (BALL_PLACEMENT_*), and the
+  /// simulator only when both failed. for_division() follows the rules: the teams place in
+  /// division A (mandatory), the simulator in division B (optional there).
   bool automatic_ball_placement = true;
   /// Teams, indexed by static_cast<int>(TeamColor).
   std::array<TeamConfig, 2> teams{TeamConfig{"Blue", 0, true}, TeamConfig{"Yellow", 0, true}};
@@ -106,12 +122,11 @@ struct RefereeConfig {
   /// Robots must have been ready this long before the game continues [s]
   /// (GC preparation-time-before-resume).
   double preparation_time = 2.0;
-  /// After a kickoff or penalty preparation of this length the game starts even if robots are
-  /// not in legal positions [s] (the GC's prepare timeout; the real GC waits for the operator).
-  double prepare_timeout = 10.0;
-  /// After a STOP of this length with a next command the game continues even if robots are too
-  /// close to the ball [s] (rules 5.1.2; the real GC waits for the operator).
-  double stop_timeout = 10.0;
+  /// Susano: the GC waits for legal positions before it continues from STOP or a kickoff or
+  /// penalty preparation, and a human operator decides when a team takes too long. Headless,
+  /// after this long [s] the game goes on anyway and every team still not ready is booked for
+  /// unsporting behaviour (rules 8.3 disrespecting procedures: a game event and a yellow card).
+  double not_ready_timeout = 30.0;
   /// A HALT issued by the game controller itself (start, stage changes) turns into STOP after
   /// this long [s]; a HALT given from outside stays.
   double halt_resume_delay = 2.0;
@@ -130,6 +145,11 @@ struct RefereeConfig {
   /// Automatic placement: the ball is placed again when farther than this from the target [m]
   /// (ssl-simulation-controller uses 0.1).
   double auto_placement_tolerance = 0.1;
+  /// Penalty kicks: the window [s] over which the ball must have stopped or turned for the keeper
+  /// to have saved it, and the speed [m/s] below which it counts as stopped (TIGERs'
+  /// PenaltyKickFailedDetector: 0.2 s, 1 mm/s).
+  double penalty_save_window = 0.2;
+  double ball_stopped_speed = 1e-3;
   /// Game events the automatic referee does not report (the GC's "ignore" behaviour).
   std::vector<GameEvent::Type> disabled_game_events;
 

@@ -124,6 +124,7 @@ void RefereeEngine::update(double t, const BallState& ball, std::span<const Robo
   apply_changes();
 
   detect_no_progress();
+  detect_keeper_held_ball();
   detect_placement_timeout();
   detect_penalty_timeout();
   apply_changes();
@@ -138,6 +139,7 @@ void RefereeEngine::update(double t, const BallState& ball, std::span<const Robo
 AutorefView RefereeEngine::autoref_view() const {
   AutorefView v;
   v.time = time_;
+  v.stage = stage_;
   v.state = game_state_;
   v.command_counter = command_counter_;
   v.blue_on_positive_half = blue_on_positive_half_;
@@ -184,6 +186,7 @@ void RefereeEngine::update_ball_in_play() {
   if ((ball_.position - ball_reference_).norm() >= config_.rules.ball_in_play_distance ||
       action_time_left_ < 0.0) {
     game_state_ = GameState{GamePhase::kRunning, std::nullopt};
+    ball_entered_play();
   }
 }
 

@@ -101,6 +101,24 @@ class RefereeEngine {
   };
   /// A pending change: a game event to apply or a command to issue.
   using Change = std::variant<GameEvent, Command>;
+  /// What keeps the stopped game from going on, and what each team does wrong (nullptr: that
+  /// team is ready). Reasons are static strings, so that checking every update allocates
+  /// nothing.
+  struct ContinuationIssues {
+    bool any = false;
+    std::array<const char*, 2> team_reason{};  // by TeamColor
+
+    void blame(TeamColor team, const char* reason) {
+      any = true;
+      const char*& r = team_reason[static_cast<int>(team)];
+      if (r == nullptr) r = reason;
+    }
+  };
+  /// The penalty shoot-out: who kicks next and how many kicks each team took (GC ShootoutState).
+  struct Shootout {
+    TeamColor next_team = TeamColor::kBlue;
+    std::array<int, 2> attempts{};  // by TeamColor
+  };
 
   TeamState& team_state(TeamColor team) { return teams_[static_cast<int>(team)]; }
   const TeamState& team_state(TeamColor team) const { return teams_[static_cast<int>(team)]; }
@@ -113,6 +131,7 @@ class RefereeEngine {
   void count_time(double dt);
   void update_ball_in_play();
   void detect_no_progress();
+  void detect_keeper_held_ball();
   void detect_placement_timeout();
   void detect_penalty_timeout();
   void end_stages();
@@ -120,9 +139,18 @@ class RefereeEngine {
   void continue_from_stop();
   void continue_from_prepare();
   bool ready_after_preparation(bool issues);
-  bool stop_issues() const;
-  bool kickoff_issues() const;
-  bool penalty_issues() const;
+  /// True (and books every team at fault) when the game has waited for legal positions for
+  /// not_ready_timeout and goes on anyway.
+  bool gave_up_waiting(const ContinuationIssues& issues);
+  ContinuationIssues stop_issues() const;
+  ContinuationIssues kickoff_issues() const;
+  ContinuationIssues penalty_issues() const;
+  /// The stage after the current one: overtime and the shoot-out follow a drawn knockout game.
+  Referee_Stage following_stage() const;
+  /// Rules 5.3.5: a penalty kick is due or being taken (a half does not end before it is done).
+  bool penalty_pending() const;
+  /// The ball entered play: counts of fouls while it was out of play start again.
+  void ball_entered_play();
   bool placement_required_now() const;
   std::optional<TeamColor> placing_team();
   void referee_places_ball();
@@ -166,8 +194,8 @@ class RefereeEngine {
   std::uint64_t event_serial_ = 0;
 
   // Continuation.
-  bool halt_auto_resume_ = false;         // the current HALT was issued by the game controller
-  bool pending_halt_from_stage_ = false;  // the queued HALT comes from a stage change
+  bool halt_auto_resume_ = false;          // the current HALT was issued by the game controller
+  bool pending_halt_auto_resume_ = false;  // the queued HALT is the game controller's own
   std::optional<TeamColor> last_prepare_team_;      // team of the last kickoff/penalty preparation
   Vec2 ball_reference_ = Vec2::Zero();              // [m] ball at the last command
   std::optional<double> ready_since_;               // [s] no continuation issues since
@@ -180,6 +208,13 @@ class RefereeEngine {
   // No progress (rules 8.1).
   std::optional<Vec2> no_progress_ball_;     // [m]
   std::optional<double> no_progress_since_;  // [s]
+  // Keeper held ball (rules 8.4.1): since when the ball is in a defense area.
+  std::optional<double> ball_in_defense_area_since_;  // [s]
+  // Robot too close to the opponent defense area (rules 8.4.1): fouls by each team since the
+  // ball was last in play; the second one halts the game.
+  std::array<int, 2> defense_area_fouls_out_of_play_{};
+  // Knockout games.
+  Shootout shootout_;
 
   std::vector<GameEvent> autoref_events_;  // scratch
   Referee message_;

@@ -18,11 +18,18 @@ bool is_playing_stage(Referee_Stage s) {
          s == Referee_Stage_EXTRA_FIRST_HALF || s == Referee_Stage_EXTRA_SECOND_HALF;
 }
 
-Referee_Stage next_stage(Referee_Stage s) {
-  if (s == Referee_Stage_NORMAL_SECOND_HALF || s == Referee_Stage_POST_GAME) {
-    return Referee_Stage_POST_GAME;
+Referee_Stage next_stage(Referee_Stage s, bool drawn_knockout) {
+  switch (s) {
+    case Referee_Stage_NORMAL_SECOND_HALF:
+      return drawn_knockout ? Referee_Stage_EXTRA_TIME_BREAK : Referee_Stage_POST_GAME;
+    case Referee_Stage_EXTRA_SECOND_HALF:
+      return drawn_knockout ? Referee_Stage_PENALTY_SHOOTOUT_BREAK : Referee_Stage_POST_GAME;
+    case Referee_Stage_PENALTY_SHOOTOUT:
+    case Referee_Stage_POST_GAME:
+      return Referee_Stage_POST_GAME;
+    default:
+      return static_cast<Referee_Stage>(static_cast<int>(s) + 1);
   }
-  return static_cast<Referee_Stage>(static_cast<int>(s) + 1);
 }
 
 double stage_duration(Referee_Stage s, const RefereeConfig& c) {
@@ -34,6 +41,17 @@ double stage_duration(Referee_Stage s, const RefereeConfig& c) {
       return c.half_duration;
     case Referee_Stage_NORMAL_HALF_TIME:
       return c.half_time_duration;
+    case Referee_Stage_EXTRA_TIME_BREAK:
+      return c.extra_time_break_duration;
+    case Referee_Stage_EXTRA_FIRST_HALF_PRE:
+    case Referee_Stage_EXTRA_FIRST_HALF:
+    case Referee_Stage_EXTRA_SECOND_HALF_PRE:
+    case Referee_Stage_EXTRA_SECOND_HALF:
+      return c.extra_half_duration;
+    case Referee_Stage_EXTRA_HALF_TIME:
+      return c.extra_half_time_duration;
+    case Referee_Stage_PENALTY_SHOOTOUT_BREAK:
+      return c.shootout_break_duration;
     default:
       return 0.0;
   }

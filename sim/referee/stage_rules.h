@@ -13,8 +13,10 @@ bool is_pre_stage(Referee_Stage stage);
 bool is_paused_stage(Referee_Stage stage);
 /// A half being played (NORMAL_FIRST_HALF, ...).
 bool is_playing_stage(Referee_Stage stage);
-/// The GC's stage order (Stage.Next); Susano ends the match after the second half.
-Referee_Stage next_stage(Referee_Stage stage);
+/// The GC's stage order (Stage.Next). The game ends after the second half, unless it is a drawn
+/// knockout game (`drawn_knockout`): then overtime follows, and after a drawn overtime the
+/// penalty shoot-out (rules 4.4.1).
+Referee_Stage next_stage(Referee_Stage stage, bool drawn_knockout = false);
 /// How long `stage` lasts under `config` [s]; 0 for stages without a time limit.
 double stage_duration(Referee_Stage stage, const RefereeConfig& config);
 

@@ -45,11 +45,15 @@ void RefereeEngine::apply_command(const Command& c) {
   if (c.type != CommandType::kStop) chosen_placing_team_.reset();
 
   switch (c.type) {
+    // No team has a time to keep after HALT, STOP or a force start (the no-progress rule counts
+    // from the force start, rules 8.1).
     case CommandType::kHalt:
       game_state_ = {GamePhase::kHalt, std::nullopt};
+      action_time_left_ = 0.0;
       break;
     case CommandType::kStop:
       game_state_ = {GamePhase::kStop, std::nullopt};
+      action_time_left_ = 0.0;
       break;
     case CommandType::kNormalStart:
       // The kick of a prepared kickoff or penalty; Susano: without a preparation it runs like a
@@ -60,10 +64,12 @@ void RefereeEngine::apply_command(const Command& c) {
         game_state_ = {GamePhase::kPenalty, last_prepare_team_};
       } else {
         game_state_ = {GamePhase::kRunning, std::nullopt};
+        action_time_left_ = 0.0;
       }
       break;
     case CommandType::kForceStart:
       game_state_ = {GamePhase::kRunning, std::nullopt};
+      action_time_left_ = 0.0;
       break;
     case CommandType::kDirect:
       game_state_ = {GamePhase::kFreeKick, c.team};
@@ -86,9 +92,9 @@ void RefereeEngine::apply_command(const Command& c) {
       action_time_left_ = config_.rules.placement_time;
       break;
   }
-  if (c.type == CommandType::kHalt && pending_halt_from_stage_) {
+  if (c.type == CommandType::kHalt && pending_halt_auto_resume_) {
     halt_auto_resume_ = true;
-    pending_halt_from_stage_ = false;
+    pending_halt_auto_resume_ = false;
   }
   if (is_prepare(c.type)) {
     last_prepare_team_ = c.team;
@@ -101,6 +107,25 @@ void RefereeEngine::apply_command(const Command& c) {
     placement_pos_.reset();
     next_command_.reset();
   }
+  if (game_state_.phase == GamePhase::kRunning || game_state_.phase == GamePhase::kPenalty) {
+    ball_entered_play();
+  }
+  if (stage_ == Referee_Stage_PENALTY_SHOOTOUT) {
+    // GC ShootoutState: every kick counts as an attempt of the kicking team; in every stoppage
+    // the other team's penalty kick is next, from its penalty mark.
+    if (c.type == CommandType::kNormalStart) {
+      ++shootout_.attempts[static_cast<int>(shootout_.next_team)];
+      shootout_.next_team = opponent(shootout_.next_team);
+    } else if (c.type == CommandType::kStop) {
+      next_command_ = Command{CommandType::kPenalty, shootout_.next_team};
+      placement_pos_ =
+          penalty_kick_position(shootout_.next_team, blue_on_positive_half_, config_.geometry);
+    }
+  }
+}
+
+void RefereeEngine::ball_entered_play() {
+  defense_area_fouls_out_of_play_ = {};
 }
 
 void RefereeEngine::change_stage(Referee_Stage stage) {
@@ -113,33 +138,50 @@ void RefereeEngine::change_stage(Referee_Stage stage) {
       t.placement_failures_reached = false;
     }
   }
+  if (stage == Referee_Stage_EXTRA_FIRST_HALF_PRE && stage_ != stage) {
+    // GC: every team has the overtime's own timeouts (rules 4.4.2).
+    for (TeamState& t : teams_) {
+      t.timeouts_left = config_.extra_time_timeouts;
+      t.timeout_time_left = config_.extra_time_timeout_time;
+    }
+  }
+  // Susano: teams change ends for the second half and for the second half of overtime (rules
+  // 4.3.4); overtime starts on the ends of the second half.
+  const bool half_time =
+      stage == Referee_Stage_NORMAL_HALF_TIME || stage == Referee_Stage_EXTRA_HALF_TIME;
+  if (half_time && stage_ != stage && config_.switch_sides_at_half_time) {
+    blue_on_positive_half_ = !blue_on_positive_half_;
+  }
+  placement_pos_.reset();
   switch (stage) {
     case Referee_Stage_NORMAL_FIRST_HALF_PRE:
+    case Referee_Stage_EXTRA_FIRST_HALF_PRE:
       next_command_ = Command{CommandType::kKickoff, config_.first_kickoff_team};
+      placement_pos_ = Vec2::Zero();
       break;
     case Referee_Stage_NORMAL_SECOND_HALF_PRE:
+    case Referee_Stage_EXTRA_SECOND_HALF_PRE:
       next_command_ = Command{CommandType::kKickoff, opponent(config_.first_kickoff_team)};
+      placement_pos_ = Vec2::Zero();
+      break;
+    case Referee_Stage_PENALTY_SHOOTOUT:
+      // GC: the team that kicked off first takes the first penalty kick.
+      shootout_ = Shootout{config_.first_kickoff_team, {}};
+      next_command_ = Command{CommandType::kPenalty, shootout_.next_team};
+      placement_pos_ =
+          penalty_kick_position(shootout_.next_team, blue_on_positive_half_, config_.geometry);
       break;
     default:
       next_command_.reset();
       break;
   }
-  if (next_command_) {
-    placement_pos_ = Vec2::Zero();
-  } else {
-    placement_pos_.reset();
-  }
   game_events_.clear();
   game_events_changed_ = true;
-  // Susano: teams change ends for the second half (rules 4.3.4).
-  if (stage == Referee_Stage_NORMAL_HALF_TIME && stage_ != stage &&
-      config_.switch_sides_at_half_time) {
-    blue_on_positive_half_ = !blue_on_positive_half_;
-  }
+  defense_area_fouls_out_of_play_ = {};
   stage_ = stage;
   if (!from_pre) {
     pending_.emplace_back(Command{CommandType::kHalt, std::nullopt});
-    pending_halt_from_stage_ = true;
+    pending_halt_auto_resume_ = true;
   }
 }
 
@@ -182,8 +224,8 @@ std::optional<Command> RefereeEngine::next_command_for_event(const GameEvent& e)
 }
 
 void RefereeEngine::judge_possible_goal(const GameEvent& possible) {
-  // GC isGoalValid with auto-approval; Susano (like TIGERs' autoref in simulation) reports the
-  // verdict at once instead of halting for the human referee.
+  // GC isGoalValid with auto-approval: the game is halted for the human referee first, then the
+  // verdict follows (an invalid goal continues as a ball over the goal line, rules 7).
   const GameEvent_Goal& g = possible.possible_goal();
   const std::optional<TeamColor> team = team_from_proto(g.by_team());
   std::string reason;
@@ -216,6 +258,10 @@ void RefereeEngine::judge_possible_goal(const GameEvent& possible) {
   *goal = g;
   goal->set_message(reason.empty() ? "Valid and auto approved" : reason);
   for (const std::string& origin : possible.origin()) verdict.add_origin(origin);
+  if (command_.type != CommandType::kHalt) {
+    pending_.emplace_back(Command{CommandType::kHalt, std::nullopt});
+    pending_halt_auto_resume_ = true;
+  }
   pending_.emplace_back(std::move(verdict));
 }
 
@@ -236,7 +282,16 @@ void RefereeEngine::apply_event(GameEvent e) {
   game_events_changed_ = true;
   new_events_.push_back(e);
 
-  next_command_ = next_command_for_event(e);
+  // A pending kickoff or penalty kick is kept, with its position: an offense while the game is
+  // stopped for it does not replace it (GC; rules 8.4: the restart of a stopping foul is a free
+  // kick, which cannot replace a kickoff after a goal or a penalty kick).
+  const bool outcome_of_restart = type == GameEvent::GOAL || type == GameEvent::INVALID_GOAL ||
+                                  type == GameEvent::PENALTY_KICK_FAILED;
+  const bool restart_fixed = !outcome_of_restart && !is_running(command_.type) &&
+                             (is_prepare(command_.type) ||
+                              (next_command_ && (next_command_->type == CommandType::kKickoff ||
+                                                 next_command_->type == CommandType::kPenalty)));
+  if (!restart_fixed) next_command_ = next_command_for_event(e);
 
   // Fouls: every third one is a yellow card (rules 8.4). Interference counts once per placement.
   bool counts = increments_foul_counter(type);
@@ -270,8 +325,10 @@ void RefereeEngine::apply_event(GameEvent e) {
     action_time_left_ += config_.rules.placement_time_top_up;
   }
 
-  placement_pos_ = placement_position_for_event(e, placement_pos_, config_.geometry, config_.rules,
-                                                blue_on_positive_half_);
+  if (!restart_fixed) {
+    placement_pos_ = placement_position_for_event(e, placement_pos_, config_.geometry,
+                                                  config_.rules, blue_on_positive_half_);
+  }
 
   if (type == GameEvent::PLACEMENT_FAILED && team) {
     TeamState& t = team_state(*team);
@@ -281,7 +338,7 @@ void RefereeEngine::apply_event(GameEvent e) {
     const bool ball_left =
         std::any_of(game_events_.begin(), game_events_.end(),
                     [](const GameEvent& g) { return counts_as_ball_left_field(g.type()); });
-    if (config_.geometry.division == Division::kA && ball_left) {
+    if (config_.geometry.division == Division::kA && ball_left && !restart_fixed) {
       next_command_ = Command{CommandType::kDirect, opponent(*team)};
     }
   }
@@ -314,15 +371,25 @@ void RefereeEngine::apply_event(GameEvent e) {
       pending_.emplace_back(game_events::penalty_kick_failed(
           attacker, event_vector(e, "location"), "Rule violation: " + GameEvent::Type_Name(type)));
     } else {
+      // Awarded, not scored: like the GC, the goal has no location (game_events::is_awarded).
       game_events::GoalInfo info;
       info.by_team = attacker;
-      info.location = ball_.position;
-      info.message = "Rule violation by the defending team during a penalty kick";
+      info.message = "Rule violation by the defending team during a penalty kick: " +
+                     GameEvent::Type_Name(type);
       pending_.emplace_back(game_events::goal(GameEvent::GOAL, info));
     }
   }
-  if (command_.type != CommandType::kStop && command_.type != CommandType::kHalt &&
-      stops_the_game(type)) {
+  // Rules 8.4.1: the second foul of a team too close to the opponent defense area while the ball
+  // is out of play halts the game at once (the first one stops it as usual).
+  bool halts = false;
+  if (type == GameEvent::ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA && team) {
+    halts = ++defense_area_fouls_out_of_play_[static_cast<int>(*team)] >= 2;
+  }
+  if (halts && command_.type != CommandType::kHalt) {
+    pending_.emplace_back(Command{CommandType::kHalt, std::nullopt});
+    pending_halt_auto_resume_ = true;
+  } else if (command_.type != CommandType::kStop && command_.type != CommandType::kHalt &&
+             stops_the_game(type)) {
     pending_.emplace_back(Command{CommandType::kStop, std::nullopt});
   }
 }

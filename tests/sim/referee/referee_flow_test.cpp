@@ -100,7 +100,8 @@ TEST(RefereeGoal, GoalThenKickoffForTheOtherTeam) {
       h.run_until([&] { return h.gc.message().command() == Referee_Command_NORMAL_START; }, 15.0));
   EXPECT_EQ(
       commands_after(h.recorder, before),
-      (std::vector<Referee_Command>{Referee_Command_STOP, Referee_Command_PREPARE_KICKOFF_YELLOW,
+      (std::vector<Referee_Command>{Referee_Command_HALT, Referee_Command_STOP,
+                                    Referee_Command_PREPARE_KICKOFF_YELLOW,
                                     Referee_Command_NORMAL_START}));
   // Counters increase by one per command; timestamps are simulated time in microseconds.
   for (const auto& c : h.recorder.commands()) {
@@ -135,8 +136,9 @@ TEST(RefereeGoal, ChippedBallAboveTheLimitIsNoGoal) {
   EXPECT_EQ(invalid->invalid_goal().by_team(), ::Team::BLUE);
   EXPECT_GT(invalid->invalid_goal().max_ball_height(), 0.15);
   EXPECT_EQ(h.gc.score(TeamColor::kBlue), 0u);
-  // As if the ball crossed the goal line outside the goal: goal kick for yellow (rules 7).
-  EXPECT_EQ(h.gc.message().command(), Referee_Command_STOP);
+  // The GC halts for the human referee; then, as if the ball crossed the goal line outside the
+  // goal: goal kick for yellow (rules 7).
+  EXPECT_EQ(h.gc.message().command(), Referee_Command_HALT);
   EXPECT_EQ(h.gc.message().next_command(), Referee_Command_DIRECT_FREE_YELLOW);
   const Vec2 p = designated(h.gc.message());
   EXPECT_NEAR(p.x(), 3.5, 1e-3);

@@ -78,7 +78,7 @@ TEST(RefereeStop, RobotTooFastAfterTheGracePeriodOncePerStoppage) {
 TEST(RefereeStop, TooCloseToTheBallIsNoFoulButBlocksTheRestart) {
   // Rules 8.4.3 (note): no automatic sanction in STOP; the GC only waits for the distance.
   RefereeConfig rc = division_b_referee();
-  rc.stop_timeout = 100.0;
+  rc.not_ready_timeout = 100.0;
   SyntheticHarness h(rc);
   h.add_robot(kBlue, 1, 0.3, 0.0);  // 0.3 from the centre mark
   h.add_robot(kYellow, 1, 1.0, 0.0);
@@ -228,7 +228,9 @@ TEST(RefereeFreeKick, DoubleTouchGivesTheOpponentAFreeKick) {
   ASSERT_EQ(h.recorder.count(GameEvent::ATTACKER_DOUBLE_TOUCHED_BALL), 1);
   EXPECT_EQ(h.gc.message().command(), Referee_Command_STOP);
   EXPECT_EQ(h.gc.message().next_command(), Referee_Command_DIRECT_FREE_YELLOW);
-  EXPECT_NEAR(h.gc.message().designated_position().x(), 300.0, 20.0);  // where the ball is
+  // Rules 8.2: from the same ball position, the spot of the free kick (not where the ball is).
+  EXPECT_NEAR(h.gc.message().designated_position().x(), 0.0, 1.0);
+  EXPECT_NEAR(h.gc.message().designated_position().y(), 1000.0, 1.0);
 }
 
 TEST(RefereeFreeKick, TouchByAnotherRobotEndsTheDoubleTouchRule) {
