@@ -14,6 +14,8 @@ namespace {
 constexpr double kGoalDepth = 0.18;
 constexpr double kGoalWallThickness = 0.02;
 constexpr double kGoalHeight = 0.16;
+// The wall round the robot area is 0.1 m tall (rules 2.1.2 Field Surface).
+constexpr double kWallHeight = 0.1;
 constexpr double kLineThickness = 0.01;
 constexpr double kCenterCircleRadius = 0.5;
 constexpr double kBallRadius = 0.0215;    // diameter 43 mm
@@ -45,6 +47,7 @@ FieldGeometry common_values(Division division) {
   g.division = division;
   g.goal_depth = kGoalDepth;
   g.goal_height = kGoalHeight;
+  g.wall_height = kWallHeight;
   g.goal_wall_thickness = kGoalWallThickness;
   g.center_circle_radius = kCenterCircleRadius;
   g.line_thickness = kLineThickness;
@@ -56,13 +59,14 @@ FieldGeometry common_values(Division division) {
 // Plausibility bounds for field_geometry_problem [m]: wide enough for any venue (rules allow 10%
 // per dimension) and for test fields, narrow enough to catch millimetres read as metres or the
 // reverse.
-constexpr double kPlausibleMinFieldSize = 1.0;      // field_length and field_width
-constexpr double kPlausibleMaxFieldSize = 50.0;     // field_length, field_width, boundary widths
-constexpr double kPlausibleMaxGoalSize = 1.0;       // goal_depth, goal_height (rules: 0.18, 0.16)
-constexpr double kPlausibleMaxLineThickness = 0.1;  // rules: 0.01
-constexpr double kPlausibleMaxWallThickness = 0.5;  // rules: 0.02
-constexpr double kPlausibleMaxBallRadius = 0.2;     // rules: 0.0215
-constexpr double kPlausibleMaxRobotRadius = 1.0;    // rules: 0.09
+constexpr double kPlausibleMinFieldSize = 1.0;   // field_length and field_width
+constexpr double kPlausibleMaxFieldSize = 50.0;  // field_length, field_width, boundary widths
+constexpr double kPlausibleMaxGoalSize =
+    1.0;  // goal_depth, goal_height, wall_height (0.18, 0.16, 0.1)
+constexpr double kPlausibleMaxLineThickness = 0.1;                             // rules: 0.01
+constexpr double kPlausibleMaxWallThickness = 0.5;                             // rules: 0.02
+constexpr double kPlausibleMaxBallRadius = 0.2;                                // rules: 0.0215
+constexpr double kPlausibleMaxRobotRadius = 1.0;                               // rules: 0.09
 constexpr int kPlausibleMaxRobotsPerTeam = static_cast<int>(kMaxRobotId) + 1;  // ids 0..15
 
 /// True when `p` is within `margin` (Euclidean) of the rectangle [x0, x1] x [y0, y1], or, for a
@@ -109,6 +113,7 @@ std::optional<FieldGeometryProblem> field_geometry_problem(const FieldGeometry& 
       {"goal_width", g.goal_width, true, 0.0, g.field_width, false, "field_width"},
       {"goal_depth", g.goal_depth, true, 0.0, kPlausibleMaxGoalSize, false, nullptr},
       {"goal_height", g.goal_height, true, 0.0, kPlausibleMaxGoalSize, false, nullptr},
+      {"wall_height", g.wall_height, true, 0.0, kPlausibleMaxGoalSize, false, nullptr},
       {"goal_wall_thickness", g.goal_wall_thickness, true, 0.0, kPlausibleMaxWallThickness, false,
        nullptr},
       {"defense_area_depth", g.defense_area_depth, true, 0.0, g.half_length(), true,

@@ -22,6 +22,7 @@ struct FieldGeometry {
   double goal_depth = 0.18;                  // inner depth
   double goal_height = 0.16;                 // crossbar height
   double goal_wall_thickness = 0.02;         // side and back walls of the goal
+  double wall_height = 0.1;                  // the field's boundary walls (a higher ball passes)
   double defense_area_depth = 1.0;           // penalty_area_depth
   double defense_area_width = 2.0;           // penalty_area_width
   double goal_center_to_penalty_mark = 6.0;  // goal line centre to the penalty mark

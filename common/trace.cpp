@@ -38,6 +38,7 @@ constexpr FieldMember kFieldMembers[] = {
     {"goal_depth", &FieldGeometry::goal_depth},
     {"goal_height", &FieldGeometry::goal_height},
     {"goal_wall_thickness", &FieldGeometry::goal_wall_thickness},
+    {"wall_height", &FieldGeometry::wall_height},
     {"defense_area_depth", &FieldGeometry::defense_area_depth},
     {"defense_area_width", &FieldGeometry::defense_area_width},
     {"goal_center_to_penalty_mark", &FieldGeometry::goal_center_to_penalty_mark},

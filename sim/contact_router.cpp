@@ -1,5 +1,7 @@
 #include "sim/contact_router.h"
 
+#include <algorithm>
+
 #include <box2d/b2_contact.h>
 #include <box2d/b2_fixture.h>
 
@@ -17,9 +19,26 @@ constexpr std::size_t kMaxRobotContactsPerStep = 256;
 }  // namespace
 
 ContactRouter::ContactRouter(const ContactParams& params, const Ball& ball,
-                             const std::vector<Robot>& robots, double goal_height)
-    : params_(params), ball_(ball), robots_(robots), goal_height_(goal_height) {
+                             const std::vector<Robot>& robots, double goal_height,
+                             double wall_height)
+    : params_(params),
+      ball_(ball),
+      robots_(robots),
+      goal_height_(goal_height),
+      wall_height_(wall_height),
+      ball_touched_(robots.size(), 0),
+      ball_touch_position_(robots.size(), Vec2::Zero()) {
   robot_contacts_.reserve(kMaxRobotContactsPerStep);
+}
+
+void ContactRouter::clear_ball_touches() {
+  std::fill(ball_touched_.begin(), ball_touched_.end(), 0);
+}
+
+void ContactRouter::EndContact(b2Contact* contact) {
+  for (const b2Contact*& c : passing_walls_) {
+    if (c == contact) c = nullptr;
+  }
 }
 
 void ContactRouter::BeginContact(b2Contact* contact) {
@@ -87,17 +106,36 @@ void ContactRouter::PreSolve(b2Contact* contact, const b2Manifold* /*old_manifol
   FixtureTag a = FixtureTag::of(contact->GetFixtureA());
   FixtureTag b = FixtureTag::of(contact->GetFixtureB());
   if (b.kind == FixtureKind::kBall) std::swap(a, b);
-  if (a.kind != FixtureKind::kBall || !ball_.airborne()) return;
+  if (a.kind != FixtureKind::kBall) return;
+  const bool airborne = ball_.airborne();
   // A ball in the air passes over whatever it is higher than.
   switch (b.kind) {
     case FixtureKind::kRobotHull:
     case FixtureKind::kRobotFront:
-      if (ball_.z() > robots_[b.robot_index].specs().height) contact->SetEnabled(false);
+      if (airborne && ball_.z() > robots_[b.robot_index].specs().height) {
+        contact->SetEnabled(false);
+        return;
+      }
+      // Box2D solves this contact in this step: the robot touches the ball, even if the ball
+      // bounces off before the step ends (PreSolve also runs in the continuous sub-steps).
+      ball_touched_[b.robot_index] = 1;
+      ball_touch_position_[b.robot_index] = ball_.position();
       break;
     case FixtureKind::kGoalSide:
     case FixtureKind::kGoalBack:
-      if (ball_.z() > goal_height_) contact->SetEnabled(false);
+      if (airborne && ball_.z() > goal_height_) contact->SetEnabled(false);
       break;
+    case FixtureKind::kWall: {
+      const auto passing = std::find(passing_walls_.begin(), passing_walls_.end(), contact);
+      if (passing != passing_walls_.end()) {
+        contact->SetEnabled(false);
+      } else if (airborne && ball_.z() > wall_height_) {
+        const auto free = std::find(passing_walls_.begin(), passing_walls_.end(), nullptr);
+        if (free != passing_walls_.end()) *free = contact;
+        contact->SetEnabled(false);
+      }
+      break;
+    }
     default:
       break;
   }

@@ -1,7 +1,10 @@
 // Box2D contact callbacks: sets each pair's restitution and friction by fixture kind, lets a
-// ball in the air pass over robots and goals, and reports robot-robot collisions.
+// ball in the air pass over robots, goals and walls, and reports robot-robot collisions and
+// every robot the ball touched during a step.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -26,22 +29,40 @@ struct RobotContactBegin {
 
 class ContactRouter : public b2ContactListener {
  public:
+  /// `goal_height` and `wall_height` [m]: a ball in the air higher than them passes over the
+  /// goals and the field walls.
   ContactRouter(const ContactParams& params, const Ball& ball, const std::vector<Robot>& robots,
-                double goal_height);
+                double goal_height, double wall_height);
 
   void BeginContact(b2Contact* contact) override;
   void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override;
 
+  void EndContact(b2Contact* contact) override;
+
   /// Robot-robot contacts begun since the last clear.
   const std::vector<RobotContactBegin>& robot_contacts() const { return robot_contacts_; }
   void clear_robot_contacts() { robot_contacts_.clear(); }
+
+  /// Whether the ball touched robot `index` (robot table index) since the last clear: Box2D
+  /// solved a contact between them, even one that began and ended within a step (a hard
+  /// impact), and where the ball was then [m].
+  bool ball_touched(std::uint32_t index) const { return ball_touched_[index] != 0; }
+  const Vec2& ball_touch_position(std::uint32_t index) const { return ball_touch_position_[index]; }
+  void clear_ball_touches();
 
  private:
   const ContactParams& params_;
   const Ball& ball_;
   const std::vector<Robot>& robots_;
   double goal_height_;
+  double wall_height_;
   std::vector<RobotContactBegin> robot_contacts_;
+  std::vector<char> ball_touched_;         // by robot index (char: std::vector<bool> is no array)
+  std::vector<Vec2> ball_touch_position_;  // [m] by robot index
+  // Ball-wall contacts that began with the ball above the wall: the ball passes over the wall
+  // until the contact ends, even when it comes down meanwhile (it is outside the field then).
+  static constexpr std::size_t kMaxWallContacts = 8;
+  std::array<const b2Contact*, kMaxWallContacts> passing_walls_{};
 };
 
 }  // namespace susano::sim

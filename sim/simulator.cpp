@@ -101,8 +101,9 @@ Simulator::Simulator(const SimConfig& config) : config_(config) {
       robots_.back().set_present(false);
     }
   }
-  router_ = std::make_unique<ContactRouter>(config_.contacts, *ball_, robots_,
-                                            config_.geometry.goal_height);
+  router_ =
+      std::make_unique<ContactRouter>(config_.contacts, *ball_, robots_,
+                                      config_.geometry.goal_height, config_.geometry.wall_height);
   world_->SetContactListener(router_.get());
 
   robot_states_.reserve(robots_.size());
@@ -177,19 +178,25 @@ void Simulator::update_ball_relations() {
 }
 
 void Simulator::record_touches_and_contacts() {
+  // A robot touched the ball in this step when Box2D solved a contact between them (a hard
+  // impact may begin and end within the step) or when the ball rests within the contact
+  // tolerance of its hull at the end of it (a held or slowly pushed ball).
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     const Robot& robot = robots_[i];
-    const bool touching = robot.present() && robot.ball_relation().touching;
+    const auto index = static_cast<std::uint32_t>(i);
+    const bool contact = router_->ball_touched(index);
+    const bool touching = robot.present() && (contact || robot.ball_relation().touching);
     if (touching && !was_touching_[i]) {
       SimEvent event;
       event.type = SimEventType::kTouch;
       event.time = time_;
       event.robot = robot.id();
-      event.position = ball_->position();
+      event.position = contact ? router_->ball_touch_position(index) : ball_->position();
       events_.push_back(event);
     }
     was_touching_[i] = touching;
   }
+  router_->clear_ball_touches();
 }
 
 void Simulator::record_robot_collisions() {

@@ -204,6 +204,24 @@ void AutoRef::detect_ball_left_field(const AutorefView& view, const BallState& b
   const BallState before = previous_ball_.value_or(ball);
   ball_outside_ = outside_now;
   previous_ball_ = ball;
+  const bool airborne = ball.z > 0.0 || ball.phase == BallPhase::kFlying;
+  if (pending_exit_) {
+    // A ball that left the field in the air: over the field's boundary (beyond the walls) it is
+    // a boundary crossing (rules 8.4.1) by the team that touched it last; once it is down inside
+    // the walls it left the field as usual.
+    const bool beyond_walls =
+        std::abs(ball.position.x()) > g.carpet_half_length() + g.ball_radius ||
+        std::abs(ball.position.y()) > g.carpet_half_width() + g.ball_radius;
+    if (!ball_may_be_played(view.state.phase)) {
+      pending_exit_.reset();
+    } else if (beyond_walls) {
+      out.push_back(game_events::boundary_crossing(pending_exit_team_, pending_exit_location_));
+      pending_exit_.reset();
+    } else if (!airborne) {
+      out.push_back(*pending_exit_);
+      pending_exit_.reset();
+    }
+  }
   if (!report) return;
 
   // Where the ball crossed: the earlier of the goal line and touch line crossings.
@@ -253,9 +271,18 @@ void AutoRef::detect_ball_left_field(const AutorefView& view, const BallState& b
         game_events::penalty_kick_failed(*view.state.team, location, "ball left the field"));
     return;
   }
+  // A ball still in the air may yet fly over the boundary: decided when it comes down.
+  const auto exit = [&](GameEvent event) {
+    if (airborne && toucher) {
+      pending_exit_ = std::move(event);
+      pending_exit_team_ = toucher->team;
+      pending_exit_location_ = location;
+    } else {
+      out.push_back(std::move(event));
+    }
+  };
   if (!over_goal_line) {
-    out.push_back(
-        game_events::ball_left_field(GameEvent::BALL_LEFT_FIELD_TOUCH_LINE, toucher, location));
+    exit(game_events::ball_left_field(GameEvent::BALL_LEFT_FIELD_TOUCH_LINE, toucher, location));
     return;
   }
   // Aimless kick (rules 6.2.3, division B only): touched on the own half (not at the halfway
@@ -265,13 +292,11 @@ void AutoRef::detect_ball_left_field(const AutorefView& view, const BallState& b
     const int own = own_side(team, view);
     const bool from_own_half = own * last_touch_->position.x() > g.ball_radius;
     if (from_own_half && side == -own) {
-      out.push_back(
-          game_events::aimless_kick(team, last_touch_->robot.id, location, last_touch_->position));
+      exit(game_events::aimless_kick(team, last_touch_->robot.id, location, last_touch_->position));
       return;
     }
   }
-  out.push_back(
-      game_events::ball_left_field(GameEvent::BALL_LEFT_FIELD_GOAL_LINE, toucher, location));
+  exit(game_events::ball_left_field(GameEvent::BALL_LEFT_FIELD_GOAL_LINE, toucher, location));
 }
 
 void AutoRef::detect_stop_speed(const AutorefView& view, std::span<const RobotState> robots,

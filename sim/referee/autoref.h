@@ -103,6 +103,11 @@ class AutoRef {
   // Ball out of the field.
   std::optional<BallState> previous_ball_;
   bool ball_outside_ = false;
+  // A ball that left the field in the air: what it is if it comes down inside the walls, who
+  // touched it last and where it crossed the line [m].
+  std::optional<GameEvent> pending_exit_;
+  TeamColor pending_exit_team_ = TeamColor::kBlue;
+  Vec2 pending_exit_location_ = Vec2::Zero();
 
   // Reports of one foul, by (type, key): last report time [s].
   std::map<std::pair<int, int>, double> last_report_;

@@ -287,6 +287,14 @@ GameEvent multiple_cards(TeamColor by_team) {
   return e;
 }
 
+GameEvent boundary_crossing(TeamColor by_team, const Vec2& location) {
+  GameEvent e = typed(GameEvent::BOUNDARY_CROSSING);
+  auto* d = e.mutable_boundary_crossing();
+  d->set_by_team(to_proto(by_team));
+  set(d->mutable_location(), location);
+  return e;
+}
+
 GameEvent unsporting_behavior_minor(TeamColor by_team, std::string_view reason) {
   GameEvent e = typed(GameEvent::UNSPORTING_BEHAVIOR_MINOR);
   auto* d = e.mutable_unsporting_behavior_minor();

@@ -80,6 +80,9 @@ GameEvent penalty_kick_failed(TeamColor by_team, std::optional<Vec2> location,
 /// MULTIPLE_FOULS with the fouls that caused it.
 GameEvent multiple_fouls(TeamColor by_team, std::span<const GameEvent> caused);
 GameEvent multiple_cards(TeamColor by_team);
+/// BOUNDARY_CROSSING: the team kicked the ball over the field's boundary; `location` [m] is
+/// where it left the field.
+GameEvent boundary_crossing(TeamColor by_team, const Vec2& location);
 /// UNSPORTING_BEHAVIOR_MINOR with the reason (a yellow card).
 GameEvent unsporting_behavior_minor(TeamColor by_team, std::string_view reason);
 

@@ -3,9 +3,11 @@
 susano_add_test(NAME sim_physics_tests
   SOURCES
     ball_physics_test.cpp
+    ball_touch_test.cpp
     determinism_test.cpp
     input_validation_test.cpp
     dribbler_test.cpp
+    field_walls_test.cpp
     kicker_test.cpp
     robot_physics_test.cpp
   LIBS susano_sim)
