@@ -100,15 +100,16 @@ bool RefereeEngine::gave_up_waiting(const ContinuationIssues& issues) {
   // The GC waits for legal positions as long as the operator lets it; headless, not longer than
   // not_ready_timeout. Then the teams that keep the game from going on are booked for
   // unsporting behaviour (rules 8.3: not following procedures, like not keeping the distance to
-  // the ball in STOP or not taking the positions of a penalty kick).
+  // the ball in STOP or not taking the positions of a penalty kick), with a yellow card only if
+  // configured so.
   const double waited = time_ - command_time_;
   if (waited < config_.not_ready_timeout) return false;
   for (const TeamColor team : kTeamColors) {
     const char* reason = issues.team_reason[static_cast<int>(team)];
     if (reason == nullptr) continue;
-    pending_.emplace_back(game_events::unsporting_behavior_minor(
+    pending_.emplace_back(NotReadyBooking{game_events::unsporting_behavior_minor(
         team, "Not ready after " + std::to_string(static_cast<int>(waited)) + " s of " +
-                  Referee_Command_Name(to_proto(command_)) + ": " + reason));
+                  Referee_Command_Name(to_proto(command_)) + ": " + reason)});
   }
   return true;
 }

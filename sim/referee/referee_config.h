@@ -125,8 +125,13 @@ struct RefereeConfig {
   /// Susano: the GC waits for legal positions before it continues from STOP or a kickoff or
   /// penalty preparation, and a human operator decides when a team takes too long. Headless,
   /// after this long [s] the game goes on anyway and every team still not ready is booked for
-  /// unsporting behaviour (rules 8.3 disrespecting procedures: a game event and a yellow card).
+  /// unsporting behaviour (rules 8.3 disrespecting procedures): an UNSPORTING_BEHAVIOR_MINOR
+  /// naming what it did wrong...
   double not_ready_timeout = 30.0;
+  /// ... which gives a yellow card only when this is set. Off by default: the rules leave the
+  /// card to the referee, and a card takes a robot off, which makes the next positions harder
+  /// to reach; one booking per stoppage records the blame without collapsing the match.
+  bool not_ready_yellow_card = false;
   /// A HALT issued by the game controller itself (start, stage changes) turns into STOP after
   /// this long [s]; a HALT given from outside stays.
   double halt_resume_delay = 2.0;

@@ -99,8 +99,13 @@ class RefereeEngine {
     bool can_place_ball = true;
     int max_allowed_bots = 0;
   };
-  /// A pending change: a game event to apply or a command to issue.
-  using Change = std::variant<GameEvent, Command>;
+  /// A team booked for not being ready: an UNSPORTING_BEHAVIOR_MINOR that gives a yellow card
+  /// only when RefereeConfig::not_ready_yellow_card says so.
+  struct NotReadyBooking {
+    GameEvent event;
+  };
+  /// A pending change: a game event to apply, a command to issue, or a booking.
+  using Change = std::variant<GameEvent, Command, NotReadyBooking>;
   /// What keeps the stopped game from going on, and what each team does wrong (nullptr: that
   /// team is ready). Reasons are static strings, so that checking every update allocates
   /// nothing.
@@ -125,7 +130,8 @@ class RefereeEngine {
 
   void apply_changes();
   void apply_command(const Command& command);
-  void apply_event(GameEvent event);
+  /// Applies a game event; `cards` false leaves out the yellow card the event would give.
+  void apply_event(GameEvent event, bool cards = true);
   void judge_possible_goal(const GameEvent& possible);
   void change_stage(Referee_Stage stage);
   void count_time(double dt);

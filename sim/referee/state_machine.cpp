@@ -25,6 +25,8 @@ void RefereeEngine::apply_changes() {
     Change change = std::move(pending_[i]);
     if (auto* e = std::get_if<GameEvent>(&change)) {
       apply_event(std::move(*e));
+    } else if (auto* booking = std::get_if<NotReadyBooking>(&change)) {
+      apply_event(std::move(booking->event), config_.not_ready_yellow_card);
     } else {
       apply_command(std::get<Command>(change));
     }
@@ -265,7 +267,7 @@ void RefereeEngine::judge_possible_goal(const GameEvent& possible) {
   pending_.emplace_back(std::move(verdict));
 }
 
-void RefereeEngine::apply_event(GameEvent e) {
+void RefereeEngine::apply_event(GameEvent e, bool cards) {
   // GC processGameEvent + processChangeAddGameEvent.
   if (!e.has_type() || !event_enabled(e.type())) return;
   if (e.type() == GameEvent::POSSIBLE_GOAL) {
@@ -315,7 +317,7 @@ void RefereeEngine::apply_event(GameEvent e) {
       }
     }
   }
-  if (adds_yellow_card(type) && team) add_yellow_card(*team);
+  if (adds_yellow_card(type) && team && cards) add_yellow_card(*team);
   if (adds_red_card(type) && team) {
     ++team_state(*team).red_cards;
     update_max_bots();
