@@ -20,7 +20,32 @@ constexpr double kKeeperStartDepth = 0.15;
 // half, and this far inside the touch line.
 constexpr double kReentryFromHalfway = 0.5;
 constexpr double kReentryInsideTouchLine = 0.15;
+// When that spot is taken, the robot enters at the next free one this far [m] along the touch
+// line, away from the halfway line, then row after row this far further inside the field.
+constexpr double kReentryStep = 0.25;
+// A robot enters only where it keeps this gap [m] to every other robot and to the ball.
+constexpr double kReentryClearance = 0.05;
 constexpr double kPi = 3.14159265358979323846;
+
+// The spot nearest the halfway line, along the touch line of the own half, where a robot of
+// `radius` [m] fits: clear of every robot on the field and of the ball; nullopt if none fits.
+std::optional<Vec2> free_reentry_spot(const FieldGeometry& g, int side, double radius,
+                                      std::span<const RobotState> robots, const BallState& ball) {
+  const auto fits = [&](const Vec2& p) {
+    for (const RobotState& r : robots) {
+      if ((r.position - p).norm() < radius + g.max_robot_radius + kReentryClearance) return false;
+    }
+    return (ball.position - p).norm() >= radius + g.ball_radius + kReentryClearance;
+  };
+  const double y0 = -(g.half_width() - kReentryInsideTouchLine);
+  for (double y = y0; y < g.half_width() - radius; y += kReentryStep) {
+    for (double x = kReentryFromHalfway; x < g.half_length() - radius; x += kReentryStep) {
+      const Vec2 p(side * x, y);
+      if (fits(p)) return p;
+    }
+  }
+  return std::nullopt;
+}
 
 void fold_hash(std::uint64_t& hash, std::uint64_t value) {
   constexpr std::uint64_t kMix = 0x9e3779b97f4a7c15ull;
@@ -94,17 +119,20 @@ void Match::handle_robots() {
     const auto allowed = static_cast<int>(info.max_allowed_bots());
     int present = 0;
     std::optional<RobotId> last_field_robot;
+    std::optional<RobotId> keeper;
     for (const RobotState& r : simulator_.robots()) {
       if (r.id.team != team) continue;
       ++present;
-      if (r.id.id != info.goalkeeper()) last_field_robot = r.id;
+      (r.id.id != info.goalkeeper() ? last_field_robot : keeper) = r.id;
     }
-    if (present > allowed && last_field_robot) {
+    // The keeper leaves last, when no other robot is left to take off.
+    const std::optional<RobotId> leaving = last_field_robot ? last_field_robot : keeper;
+    if (present > allowed && leaving) {
       RobotTeleport off;
-      off.id = *last_field_robot;
+      off.id = *leaving;
       off.present = false;
       (void)simulator_.teleport_robot(off);
-      sent_off_.push_back(*last_field_robot);
+      sent_off_.push_back(*leaving);
       continue;
     }
     if (present < allowed && stoppage) {
@@ -114,11 +142,14 @@ void Match::handle_robots() {
       const FieldGeometry& g = config_.sim.geometry;
       const bool blue = team == TeamColor::kBlue;
       const int side = blue == blue_on_positive_half_ ? 1 : -1;
+      const auto spot = free_reentry_spot(g, side, config_.sim.specs(team).radius,
+                                          simulator_.robots(), simulator_.ball());
+      if (!spot) continue;  // the next stoppage tick may find room
       RobotTeleport on;
       on.id = *back;
       on.present = true;
-      on.x = side * kReentryFromHalfway;
-      on.y = -(g.half_width() - kReentryInsideTouchLine);
+      on.x = spot->x();
+      on.y = spot->y();
       on.orientation = kPi / 2.0;
       if (auto error = simulator_.teleport_robot(on)) command_errors_.push_back(error->message);
       sent_off_.erase(back);

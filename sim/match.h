@@ -94,6 +94,8 @@ class Match {
   bool finished() const;
   const MatchSummary& summary() const { return summary_; }
   const Simulator& simulator() const { return simulator_; }
+  /// The world itself, to set up a situation before or between ticks (tests, scenarios).
+  Simulator& simulator() { return simulator_; }
   const RefereeEngine& referee() const { return referee_; }
   RefereeEngine& referee() { return referee_; }
   const MatchConfig& config() const { return config_; }

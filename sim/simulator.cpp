@@ -30,8 +30,14 @@ constexpr double kMaxTeleportSpeed = 20.0;
 constexpr double kMaxTeleportAngularSpeed = 100.0;
 // Chip angles must stay below vertical [degree].
 constexpr double kMaxKickAngle = 89.0;
-// How far from the ball teleport_safely puts robots (gap) [m].
+// How far from the ball teleport_safely puts robots (gap) [m], and the gap it keeps between
+// the robots it moves and every other robot [m].
 constexpr double kSafeTeleportGap = 0.01;
+constexpr double kSafeRobotGap = 0.01;
+// teleport_safely looks for a free spot round the ball in steps of this angle [rad], on rings
+// one robot radius apart, up to this many rings.
+constexpr double kSafeSpotAngleStep = kPi / 12.0;
+constexpr int kSafeSpotRings = 4;
 // Where absent robots wait: far outside any field, disabled [m].
 constexpr double kParkingDistance = 100.0;
 // A robot carries its ball-facing hull while the ball's centre is closer than this [m], and
@@ -325,16 +331,12 @@ SimResult Simulator::teleport_ball(const BallTeleport& t) {
   }
   ball_->teleport(position, z, velocity, vz, t.roll);
   if (t.teleport_safely) {
-    const double rb = config_.ball_radius;
-    for (Robot& robot : robots_) {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& robot = robots_[i];
       if (!robot.present()) continue;
-      const Vec2 away = robot.position() - position;
-      const double needed = robot.specs().radius + rb + kSafeTeleportGap;
-      const double distance = away.norm();
-      if (distance >= needed) continue;
-      const Vec2 direction = distance > 0.0 ? Vec2(away / distance) : Vec2(1.0, 0.0);
-      robot.body()->SetTransform(to_b2(Vec2(position + needed * direction)),
-                                 robot.body()->GetAngle());
+      const double needed = robot.specs().radius + config_.ball_radius + kSafeTeleportGap;
+      if ((robot.position() - position).norm() >= needed) continue;
+      robot.body()->SetTransform(to_b2(clear_spot(i, position, needed)), robot.body()->GetAngle());
     }
   }
   update_ball_relations();
@@ -391,6 +393,43 @@ SimResult Simulator::teleport_robot(const RobotTeleport& t) {
   update_ball_relations();
   refresh_states();
   return std::nullopt;
+}
+
+Vec2 Simulator::clear_spot(std::size_t index, const Vec2& ball, double needed) const {
+  // Straight away from the ball if that spot is free, else the nearest free one by angle, ring
+  // after ring: never into another robot or a wall.
+  const Robot& robot = robots_[index];
+  const double radius = robot.specs().radius;
+  const FieldGeometry& g = config_.geometry;
+  const auto fits = [&](const Vec2& p) {
+    if (std::abs(p.x()) > g.carpet_half_length() - radius ||
+        std::abs(p.y()) > g.carpet_half_width() - radius) {
+      return false;
+    }
+    for (std::size_t j = 0; j < robots_.size(); ++j) {
+      const Robot& other = robots_[j];
+      if (j == index || !other.present()) continue;
+      if ((other.position() - p).norm() < radius + other.specs().radius + kSafeRobotGap) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const Vec2 away = robot.position() - ball;
+  const double away_angle = away.norm() > 0.0 ? std::atan2(away.y(), away.x()) : 0.0;
+  const int steps = static_cast<int>(std::lround(kPi / kSafeSpotAngleStep));
+  for (int ring = 0; ring < kSafeSpotRings; ++ring) {
+    const double distance = needed + ring * radius;
+    for (int k = 0; k <= steps; ++k) {
+      for (const int sign : {1, -1}) {
+        const double a = away_angle + sign * k * kSafeSpotAngleStep;
+        const Vec2 p = ball + distance * Vec2(std::cos(a), std::sin(a));
+        if (fits(p)) return p;
+        if (k == 0 || k == steps) break;  // the same spot either way
+      }
+    }
+  }
+  return ball + needed * Vec2(std::cos(away_angle), std::sin(away_angle));
 }
 
 std::uint64_t Simulator::state_hash() const {

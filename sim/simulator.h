@@ -74,6 +74,9 @@ class Simulator {
   void record_touches_and_contacts();
   void record_robot_collisions();
   void refresh_states();
+  /// Where teleport_safely puts robot `index` [m] that is closer than `needed` [m] to a ball
+  /// teleported to `ball`: `needed` from the ball and clear of every other robot and the walls.
+  Vec2 clear_spot(std::size_t index, const Vec2& ball, double needed) const;
 
   SimConfig config_;
   std::unique_ptr<b2World> world_;
