@@ -35,7 +35,8 @@ struct MatchOptions {
   std::string render;
   int render_every = 1;
   std::string render_size = "1280x960";
-  std::string ball_placement = "automatic";
+  std::string ball_placement;  // empty: the division's default (teams in A, automatic in B)
+  bool knockout = false;
   std::vector<std::string> realism_overrides;  // NAME=VALUE
   bool json = false;
 };
@@ -46,9 +47,20 @@ void print_summary(const sim::MatchSummary& s, const MatchOptions& o, double wal
               o.blue.c_str(), o.yellow.c_str(), static_cast<unsigned long long>(o.seed));
   std::printf("score: blue %u - %u yellow   (%s)\n", s.blue_score, s.yellow_score,
               s.final_stage.c_str());
+  if (s.shootout) {
+    std::printf("penalty shoot-out: blue %u - %u yellow (counted in the score)\n",
+                s.blue_shootout_goals, s.yellow_shootout_goals);
+  }
   std::printf("kicks %d, touches %d\n", s.kicks, s.touches);
   std::printf("game events:%s\n", s.events.empty() ? " none" : "");
   for (const auto& [type, count] : s.events) std::printf("  %-40s %d\n", type.c_str(), count);
+  if (!s.not_ready.empty()) {
+    std::printf("not ready (booked for unsporting behaviour):\n");
+    for (const std::string& line : s.not_ready) std::printf("  %s\n", line.c_str());
+  }
+  std::printf("longest stoppage: %.1f s (%s); longest stage overrun: %.1f s\n", s.longest_stoppage,
+              s.longest_stoppage_command.empty() ? "none" : s.longest_stoppage_command.c_str(),
+              s.longest_stage_overrun);
   if (s.command_errors > 0) std::printf("rejected robot commands: %d\n", s.command_errors);
   std::printf("simulated %.1f s in %.2f s of wall time: %.0f times real time\n", s.sim_seconds,
               wall_seconds, factor);
@@ -70,6 +82,13 @@ void print_json(const sim::MatchSummary& s, const MatchOptions& o, double wall_s
   j["blue"] = o.blue;
   j["yellow"] = o.yellow;
   j["final_stage"] = s.final_stage;
+  j["longest_stoppage"] = {{"seconds", s.longest_stoppage},
+                           {"command", s.longest_stoppage_command}};
+  j["longest_stage_overrun"] = s.longest_stage_overrun;
+  j["not_ready"] = s.not_ready;
+  if (s.shootout) {
+    j["shootout"] = {{"blue", s.blue_shootout_goals}, {"yellow", s.yellow_shootout_goals}};
+  }
   char hash[19];
   std::snprintf(hash, sizeof hash, "0x%016llx", static_cast<unsigned long long>(s.trace_hash));
   j["trace_hash"] = hash;
@@ -90,7 +109,11 @@ int run_match(const MatchOptions& o) {
   }
   config.referee.teams[0].name = o.blue;
   config.referee.teams[1].name = o.yellow;
-  config.referee.automatic_ball_placement = o.ball_placement == "automatic";
+  // Without --ball-placement the division's default holds (RefereeConfig::for_division).
+  if (!o.ball_placement.empty()) {
+    config.referee.automatic_ball_placement = o.ball_placement == "automatic";
+  }
+  config.referee.knockout = o.knockout;
 
   auto blue = scenarios::make_controller(o.blue, TeamColor::kBlue);
   auto yellow = scenarios::make_controller(o.yellow, TeamColor::kYellow);
@@ -172,9 +195,11 @@ void add_match_command(CLI::App& app, int& exit_code) {
                   "Override one realism field, NAME=VALUE (repeatable); fields: " + fields);
   sub->add_option("--ball-placement", o->ball_placement,
                   "Who places the ball for free kicks: the simulator, or the teams (as in a real "
-                  "match, falling back to the simulator when both fail)")
-      ->check(CLI::IsMember({"automatic", "teams"}))
-      ->capture_default_str();
+                  "match, falling back to the simulator when both fail). Default: teams in "
+                  "division A (mandatory there), automatic in B (optional there)")
+      ->check(CLI::IsMember({"automatic", "teams"}));
+  sub->add_flag("--knockout", o->knockout,
+                "An elimination game: a draw goes into overtime, then a penalty shoot-out");
   sub->add_option("--trace", o->trace, "Write a JSON Lines trace of the ground truth to FILE");
   sub->add_option("--log", o->log, "Write an SSL log file (vision and referee) to FILE");
   sub->add_option("--render", o->render, "Render PNG frames into DIR while playing");

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "sim/camera.h"
+#include "sim/referee/game_events.h"
+#include "sim/referee/stage_rules.h"
 
 namespace susano::sim {
 
@@ -57,8 +60,8 @@ void fold_hash(std::uint64_t& hash, std::uint64_t value) {
 MatchConfig MatchConfig::for_division(Division division) {
   MatchConfig config;
   config.sim = SimConfig::for_division(division);
+  config.referee = RefereeConfig::for_division(division);
   config.referee.geometry = config.sim.geometry;
-  config.referee.rules = RuleParams::for_division(division);
   return config;
 }
 
@@ -268,9 +271,16 @@ bool Match::tick() {
   update_summary();
   const bool new_command = last_command_counter_ != referee_.message().command_counter();
   last_command_counter_ = referee_.message().command_counter();
-  const MatchTick tick{
-      t,          simulator_,    tick_events_,    referee_.message(), referee_.new_game_events(),
-      delivered_.packets(), blue_command_, yellow_command_, command_errors_,    new_command};
+  const MatchTick tick{t,
+                       simulator_,
+                       tick_events_,
+                       referee_.message(),
+                       referee_.new_game_events(),
+                       delivered_.packets(),
+                       blue_command_,
+                       yellow_command_,
+                       command_errors_,
+                       new_command};
   for (MatchObserver* observer : observers_) observer->on_tick(tick);
 
   if (finished() && !ended_) {
@@ -282,13 +292,60 @@ bool Match::tick() {
 
 void Match::update_summary() {
   const Referee& message = referee_.message();
+  const double t = simulator_.time();
   summary_.blue_score = message.blue().score();
   summary_.yellow_score = message.yellow().score();
   summary_.final_stage = Referee_Stage_Name(message.stage());
-  summary_.sim_seconds = simulator_.time();
+  summary_.sim_seconds = t;
   ++summary_.ticks;
   for (const GameEvent& event : referee_.new_game_events()) {
     ++summary_.events[GameEvent_Type_Name(event.type())];
+    if (event.type() == GameEvent::UNSPORTING_BEHAVIOR_MINOR) {
+      const auto team = event_team(event);
+      char when[32];
+      std::snprintf(when, sizeof when, "%.1f s ", t);
+      summary_.not_ready.push_back(when + std::string(team ? to_string(*team) : "unknown") + ": " +
+                                   event.unsporting_behavior_minor().reason());
+    }
+    if (event.type() == GameEvent::GOAL && message.stage() == Referee_Stage_PENALTY_SHOOTOUT) {
+      const auto team = event_team(event);
+      if (team == TeamColor::kBlue) ++summary_.blue_shootout_goals;
+      if (team == TeamColor::kYellow) ++summary_.yellow_shootout_goals;
+    }
+  }
+  summary_.shootout |= message.stage() == Referee_Stage_PENALTY_SHOOTOUT;
+  // How long the game stays stopped in one command (the HALT of a break is the break).
+  const std::uint32_t counter = message.command_counter();
+  if (timed_command_counter_ != counter || finished()) {
+    if (timed_command_counter_ && timed_command_is_stoppage_ &&
+        t - timed_command_start_ > summary_.longest_stoppage) {
+      summary_.longest_stoppage = t - timed_command_start_;
+      summary_.longest_stoppage_command = Referee_Command_Name(timed_command_);
+    }
+    if (timed_command_counter_ != counter) {
+      const Referee_Command c = message.command();
+      const Referee_Stage stage = message.stage();
+      const bool running = c == Referee_Command_NORMAL_START || c == Referee_Command_FORCE_START ||
+                           c == Referee_Command_DIRECT_FREE_BLUE ||
+                           c == Referee_Command_DIRECT_FREE_YELLOW;
+      const bool break_halt = c == Referee_Command_HALT && is_paused_stage(stage);
+      timed_command_counter_ = counter;
+      timed_command_start_ = t;
+      timed_command_ = c;
+      timed_command_is_stoppage_ = !running && !break_halt && stage != Referee_Stage_POST_GAME;
+    }
+  }
+  // How long a half or a break goes on after its clock ran out.
+  const Referee_Stage stage = message.stage();
+  if (stage != stage_clock_stage_) {
+    stage_clock_stage_ = stage;
+    stage_clock_out_since_.reset();
+  }
+  const bool timed_stage = is_playing_stage(stage) || is_paused_stage(stage);
+  if (timed_stage && message.stage_time_left() <= 0) {
+    if (!stage_clock_out_since_) stage_clock_out_since_ = t;
+    summary_.longest_stage_overrun =
+        std::max(summary_.longest_stage_overrun, t - *stage_clock_out_since_);
   }
   for (const SimEvent& event : tick_events_) {
     summary_.kicks += event.type == SimEventType::kKick;

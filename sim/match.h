@@ -75,6 +75,20 @@ struct MatchSummary {
   std::uint64_t ticks = 0;
   std::string final_stage;
   std::uint64_t trace_hash = 0;  // hash of the ground truth at every tick (determinism checks)
+  /// The longest time [s] the game stayed stopped in one command (HALT outside the breaks,
+  /// STOP, BALL_PLACEMENT_*, PREPARE_*, TIMEOUT_*) and that command's name.
+  double longest_stoppage = 0.0;
+  std::string longest_stoppage_command;
+  /// The longest time [s] a half or a break went on after its clock ran out.
+  double longest_stage_overrun = 0.0;
+  /// Teams the referee booked for not being ready (UNSPORTING_BEHAVIOR_MINOR), in order:
+  /// "123.4 s blue: Not ready after 30 s of STOP: robots closer than 0.5 m to the ball".
+  std::vector<std::string> not_ready;
+  /// Goals scored in the penalty shoot-out of a knockout game (also counted in the score, as
+  /// the game controller counts them); `shootout` says whether there was one.
+  bool shootout = false;
+  std::uint32_t blue_shootout_goals = 0;
+  std::uint32_t yellow_shootout_goals = 0;
 };
 
 class Match {
@@ -128,6 +142,13 @@ class Match {
   bool ended_ = false;
   bool blue_on_positive_half_ = false;
   std::optional<std::uint32_t> last_command_counter_;
+  // Summary bookkeeping: the command being timed and since when, the stage clock's run-out.
+  std::optional<std::uint32_t> timed_command_counter_;
+  double timed_command_start_ = 0.0;  // [s]
+  bool timed_command_is_stoppage_ = false;
+  Referee_Command timed_command_ = Referee_Command_HALT;
+  std::optional<double> stage_clock_out_since_;  // [s]
+  Referee_Stage stage_clock_stage_ = Referee_Stage_NORMAL_FIRST_HALF_PRE;
   std::vector<RobotId> sent_off_;  // robots taken off for cards, in the order they left
 };
 

@@ -94,6 +94,8 @@ void make_trace_frame(const MatchTick& tick, TraceFrame& frame) {
     line.t = tick.time;
     line.team = event_team(e);
     line.detail = GameEvent_Type_Name(e.type());
+    // A goal the referee awarded (a defender's foul in a penalty kick) says so and why.
+    if (game_events::is_awarded_goal(e)) line.detail += " awarded: " + e.goal().message();
     frame.events.push_back(std::move(line));
   }
   for (const std::string& error : tick.command_errors) {
