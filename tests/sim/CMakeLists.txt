@@ -22,10 +22,17 @@ susano_add_test(NAME sim_vision_tests
     vision_test.cpp
   LIBS susano_sim)
 
-# Tests of the referee (referee/): game controller flow, automatic referee fouls, placement positions.
+# Tests of the referee (referee/): game controller flow, automatic referee fouls, placement
+# positions, and the conformance suite (conformance_*: one test per rule, citing it).
 susano_add_test(NAME sim_referee_tests
   SOURCES
     referee/ball_placement_test.cpp
+    referee/conformance_fouls_test.cpp
+    referee/conformance_goals_test.cpp
+    referee/conformance_placement_test.cpp
+    referee/conformance_restart_test.cpp
+    referee/conformance_stages_test.cpp
+    referee/conformance_stoppage_test.cpp
     referee/referee_flow_test.cpp
     referee/referee_fouls_test.cpp
   LIBS susano_sim)
@@ -33,9 +40,10 @@ susano_add_test(NAME sim_referee_tests
 target_include_directories(sim_referee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Tests of the match loop: determinism, observations, trace and SSL log recordings, robots put
-# back where they fit.
+# back where they fit, whole matches to the end.
 susano_add_test(NAME sim_match_tests
   SOURCES
     match_test.cpp
     robot_placement_test.cpp
+    whole_match_test.cpp
   LIBS susano_sim susano_scenarios)

@@ -98,11 +98,10 @@ TEST(RefereeGoal, GoalThenKickoffForTheOtherTeam) {
 
   ASSERT_TRUE(
       h.run_until([&] { return h.gc.message().command() == Referee_Command_NORMAL_START; }, 15.0));
-  EXPECT_EQ(
-      commands_after(h.recorder, before),
-      (std::vector<Referee_Command>{Referee_Command_HALT, Referee_Command_STOP,
-                                    Referee_Command_PREPARE_KICKOFF_YELLOW,
-                                    Referee_Command_NORMAL_START}));
+  EXPECT_EQ(commands_after(h.recorder, before),
+            (std::vector<Referee_Command>{Referee_Command_HALT, Referee_Command_STOP,
+                                          Referee_Command_PREPARE_KICKOFF_YELLOW,
+                                          Referee_Command_NORMAL_START}));
   // Counters increase by one per command; timestamps are simulated time in microseconds.
   for (const auto& c : h.recorder.commands()) {
     if (c.counter <= before) continue;

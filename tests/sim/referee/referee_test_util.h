@@ -149,6 +149,30 @@ class SyntheticHarness {
     e.position = ball.position;
     events.push_back(e);
   }
+  /// The robot kicks the ball: a kick event with the ball's 3D speed [m/s] right after it, and
+  /// the ball moving at `speed` along `direction` (on the ground).
+  void kick(TeamColor team, std::uint32_t id, double speed, const Vec2& direction = {1.0, 0.0}) {
+    SimEvent e;
+    e.type = SimEventType::kKick;
+    e.time = time;
+    e.robot = RobotId{team, id};
+    e.position = ball.position;
+    e.speed = speed;
+    events.push_back(e);
+    ball.velocity = speed * direction.normalized();
+  }
+  /// Two robots start touching; each moves towards the other at its speed [m/s].
+  void collide(RobotId a, RobotId b, double speed_a, double speed_b) {
+    SimEvent e;
+    e.type = SimEventType::kRobotCollision;
+    e.time = time;
+    e.robot = a;
+    e.other = b;
+    e.robot_speed = speed_a;
+    e.other_speed = speed_b;
+    e.speed = speed_a + speed_b;
+    events.push_back(e);
+  }
 
   /// One update at kTickPeriod after the last; moves the ball by its velocity first and applies
   /// a teleport request afterwards.
