@@ -72,7 +72,7 @@ void RefereeEngine::continue_from_stop() {
       // The human referee places the ball for kickoffs and penalties (rules 5.2).
       referee_places_ball();
     } else if (placement_required_now()) {
-      if (const auto team = placing_team()) {
+      if (const auto team = referee_places_ ? std::nullopt : placing_team()) {
         pending_.emplace_back(Command{CommandType::kBallPlacement, *team});
         return;
       }

@@ -62,9 +62,14 @@ void RefereeEngine::detect_keeper_held_ball() {
 
 void RefereeEngine::detect_placement_timeout() {
   // GC BallPlacementCoordinator: the time is up (rules 5.2).
-  if (command_.type != CommandType::kBallPlacement || !command_.team || action_time_left_ > 0.0) {
+  if (command_.type != CommandType::kBallPlacement || !command_.team) return;
+  if (placement_interfered_ && time_ - command_time_ >= config_.max_placement_time) {
+    // Interference keeps the placement going: the referee stops it and places the ball.
+    referee_places_ = true;
+    pending_.emplace_back(Command{CommandType::kStop, std::nullopt});
     return;
   }
+  if (action_time_left_ > 0.0) return;
   const double remaining = placement_pos_ ? (ball_.position - *placement_pos_).norm() : -1.0;
   pending_.emplace_back(game_events::placement_failed(*command_.team, remaining));
 }

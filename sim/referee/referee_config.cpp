@@ -56,6 +56,7 @@ std::optional<std::string> RefereeConfig::validate() const {
       {"extra_half_time_duration", extra_half_time_duration},
       {"shootout_break_duration", shootout_break_duration},
       {"not_ready_timeout", not_ready_timeout},
+      {"max_placement_time", max_placement_time},
       {"penalty_save_window", penalty_save_window},
       {"rules.stop_max_speed", r.stop_max_speed},
       {"rules.placement_time", r.placement_time},

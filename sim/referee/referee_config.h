@@ -135,6 +135,11 @@ struct RefereeConfig {
   /// A HALT issued by the game controller itself (start, stage changes) turns into STOP after
   /// this long [s]; a HALT given from outside stays.
   double halt_resume_delay = 2.0;
+  /// Susano: the referee stops a team's placement that interference has kept going this long
+  /// [s] and places the ball itself (rules 8.4.3, note: a robot that keeps interfering is the
+  /// human referee's to handle, by placing the ball manually); no failure for the placing team.
+  /// 50 s is the placement time with two interferences.
+  double max_placement_time = 50.0;
   /// The ball is steady below this speed [m/s] (GC ballSteadyThreshold).
   double ball_steady_speed = 0.2;
   /// The ball is stationary for a successful placement below this speed [m/s].

@@ -209,6 +209,8 @@ class RefereeEngine {
   std::optional<TeamColor> chosen_placing_team_;    // for a force start (rules 5.2: by chance)
   TeamColor next_chosen_team_ = TeamColor::kBlue;   // deterministic stand-in for the coin
   std::optional<double> last_teleport_time_;        // [s]
+  bool placement_interfered_ = false;  // the current team placement saw an interference
+  bool referee_places_ = false;        // the referee took the placement over from the teams
   std::optional<BallTeleport> teleport_request_;
 
   // No progress (rules 8.1).

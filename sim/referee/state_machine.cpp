@@ -92,6 +92,7 @@ void RefereeEngine::apply_command(const Command& c) {
     case CommandType::kBallPlacement:
       game_state_ = {GamePhase::kBallPlacement, c.team};
       action_time_left_ = config_.rules.placement_time;
+      placement_interfered_ = false;
       break;
   }
   if (c.type == CommandType::kHalt && pending_halt_auto_resume_) {
@@ -103,6 +104,7 @@ void RefereeEngine::apply_command(const Command& c) {
     next_command_ = Command{CommandType::kNormalStart, std::nullopt};
   }
   if (is_running(c.type)) {
+    referee_places_ = false;
     if (is_pre_stage(stage_)) change_stage(next_stage(stage_));
     game_events_.clear();
     game_events_changed_ = true;
@@ -180,6 +182,7 @@ void RefereeEngine::change_stage(Referee_Stage stage) {
   game_events_.clear();
   game_events_changed_ = true;
   defense_area_fouls_out_of_play_ = {};
+  referee_places_ = false;
   stage_ = stage;
   if (!from_pre) {
     pending_.emplace_back(Command{CommandType::kHalt, std::nullopt});
@@ -325,6 +328,7 @@ void RefereeEngine::apply_event(GameEvent e, bool cards) {
   if (type == GameEvent::GOAL && team) ++team_state(*team).score;
   if (type == GameEvent::BOT_INTERFERED_PLACEMENT) {
     action_time_left_ += config_.rules.placement_time_top_up;
+    placement_interfered_ = true;
   }
 
   if (!restart_fixed) {

@@ -125,6 +125,28 @@ TEST_F(ConformancePlacement, ARobotThatLeavesAndComesBackInterferesAgain) {
   EXPECT_NEAR(h.gc.message().current_action_time_remaining(), (50.0 - 6.0) * 1e6, 0.1e6);
 }
 
+TEST_F(ConformancePlacement, TheRefereeTakesOverAPlacementThatInterferenceKeepsGoing) {
+  // Rules 8.4.3, note: a robot that keeps interfering is the human referee's to handle, by
+  // placing the ball manually. Susano stops the placement after max_placement_time (50 s) and
+  // places the ball itself; the placing team has not failed, its free kick follows.
+  start_placement();
+  const Vec2 on_line = (h.ball.position + target) / 2.0;
+  for (std::uint32_t id = 2; id <= 4; ++id) h.add_robot(kYellow, id, on_line.x() + 2.0, 0.0);
+  for (std::uint32_t id = 2; id <= 4; ++id) {
+    h.robot(kYellow, id).position = on_line + Vec2(0.05 * id, 0.0);  // one more on the line
+    h.run_for(2.5);
+  }
+  EXPECT_EQ(h.recorder.count(GameEvent::BOT_INTERFERED_PLACEMENT), 3);
+  ASSERT_TRUE(h.run_until([&] { return h.gc.message().command() == Referee_Command_STOP; }, 50.0));
+  EXPECT_NEAR(h.time - start, 50.0, 0.1);
+  EXPECT_EQ(h.recorder.count(GameEvent::PLACEMENT_FAILED), 0);
+  EXPECT_EQ(h.gc.message().blue().ball_placement_failures(), 0u);
+  for (std::uint32_t id = 1; id <= 4; ++id) h.robot(kYellow, id).position = {-2.0, -0.5 * id};
+  ASSERT_TRUE(h.run_until(
+      [&] { return h.gc.message().command() == Referee_Command_DIRECT_FREE_BLUE; }, 5.0));
+  EXPECT_LT((h.ball.position - target).norm(), 0.01);  // placed by the referee
+}
+
 TEST(ConformancePlacementDefaults, TeamsPlaceInDivisionAAndTheSimulatorInB) {
   // Rules 5.2: ball placement by the teams is mandatory in division A, optional in B.
   EXPECT_FALSE(RefereeConfig::for_division(Division::kA).automatic_ball_placement);
