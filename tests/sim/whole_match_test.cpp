@@ -8,6 +8,7 @@
 
 #include "scenarios/scripted/controller_registry.h"
 #include "sim/match.h"
+#include "sim/vision_realism.h"
 
 namespace susano::sim {
 namespace {
@@ -22,6 +23,8 @@ MatchSummary play(const std::string& blue, const std::string& yellow, std::uint6
   MatchConfig config = MatchConfig::for_division(Division::kB);
   config.referee.automatic_ball_placement = false;  // --ball-placement teams
   config.duration = kMatchTimeLimit;
+  // The seed drives the vision noise only: with the realistic preset it makes another match.
+  config.realism = *realism_preset("realistic");
   config.seed = seed;
   auto b = scenarios::make_controller(blue, TeamColor::kBlue);
   auto y = scenarios::make_controller(yellow, TeamColor::kYellow);
