@@ -14,6 +14,7 @@
 #include "scenarios/scripted/controller_registry.h"
 #include "sim/log_recorder.h"
 #include "sim/match.h"
+#include "sim/referee/game_events.h"
 #include "sim/trace_recorder.h"
 
 namespace susano::sim {
@@ -129,6 +130,29 @@ TEST(Match, TraceIsWrittenAndReadBack) {
     EXPECT_EQ(trace.frames.back().blue_annotations.strategy, "chaser");
   }
   std::filesystem::remove(path);
+}
+
+TEST(Match, TheTraceSaysWhenAGoalWasAwardedRatherThanScored) {
+  // A defender's foul during a penalty kick awards the goal (rules 5.3.5): not a scored goal.
+  Simulator sim(SimConfig::for_division(Division::kB));
+  Referee referee;
+  TeamCommand blue, yellow;
+  game_events::GoalInfo scored;
+  scored.by_team = TeamColor::kBlue;
+  scored.location = Vec2(4.55, 0.1);
+  game_events::GoalInfo awarded;
+  awarded.by_team = TeamColor::kYellow;
+  awarded.message = "Rule violation by the defending team during a penalty kick: BOT_CRASH_UNIQUE";
+  const std::vector<GameEvent> events{game_events::goal(GameEvent::GOAL, scored),
+                                      game_events::goal(GameEvent::GOAL, awarded)};
+  const MatchTick tick{0.1, sim, {}, referee, events, {}, blue, yellow, {}, false};
+  TraceFrame frame;
+  make_trace_frame(tick, frame);
+  ASSERT_EQ(frame.events.size(), 2u);
+  EXPECT_EQ(frame.events[0].type, "goal");
+  EXPECT_EQ(frame.events[0].detail, "GOAL");
+  EXPECT_EQ(frame.events[1].type, "goal");
+  EXPECT_EQ(frame.events[1].detail, "GOAL awarded: " + awarded.message);
 }
 
 TEST(Match, SslLogIsWrittenAndReadBack) {
