@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/geometry.h"
 #include "common/number_checks.h"
 #include "sim/camera.h"
+#include "sim/referee/game_events.h"
+#include "sim/referee/stage_rules.h"
 
 namespace susano::sim {
 
@@ -22,6 +25,31 @@ constexpr double kKeeperStartDepth = 0.15;
 // half, and this far inside the touch line.
 constexpr double kReentryFromHalfway = 0.5;
 constexpr double kReentryInsideTouchLine = 0.15;
+// When that spot is taken, the robot enters at the next free one this far [m] along the touch
+// line, away from the halfway line, then row after row this far further inside the field.
+constexpr double kReentryStep = 0.25;
+// A robot enters only where it keeps this gap [m] to every other robot and to the ball.
+constexpr double kReentryClearance = 0.05;
+
+// The spot nearest the halfway line, along the touch line of the own half, where a robot of
+// `radius` [m] fits: clear of every robot on the field and of the ball; nullopt if none fits.
+std::optional<Vec2> free_reentry_spot(const FieldGeometry& g, int side, double radius,
+                                      std::span<const RobotState> robots, const BallState& ball) {
+  const auto fits = [&](const Vec2& p) {
+    for (const RobotState& r : robots) {
+      if ((r.position - p).norm() < radius + g.max_robot_radius + kReentryClearance) return false;
+    }
+    return (ball.position - p).norm() >= radius + g.ball_radius + kReentryClearance;
+  };
+  const double y0 = -(g.half_width() - kReentryInsideTouchLine);
+  for (double y = y0; y < g.half_width() - radius; y += kReentryStep) {
+    for (double x = kReentryFromHalfway; x < g.half_length() - radius; x += kReentryStep) {
+      const Vec2 p(side * x, y);
+      if (fits(p)) return p;
+    }
+  }
+  return std::nullopt;
+}
 
 void fold_hash(std::uint64_t& hash, std::uint64_t value) {
   constexpr std::uint64_t kMix = 0x9e3779b97f4a7c15ull;
@@ -33,8 +61,8 @@ void fold_hash(std::uint64_t& hash, std::uint64_t value) {
 MatchConfig MatchConfig::for_division(Division division) {
   MatchConfig config;
   config.sim = SimConfig::for_division(division);
+  config.referee = RefereeConfig::for_division(division);
   config.referee.geometry = config.sim.geometry;
-  config.referee.rules = RuleParams::for_division(division);
   return config;
 }
 
@@ -93,17 +121,20 @@ void Match::handle_robots() {
     const auto allowed = static_cast<int>(info.max_allowed_bots());
     int present = 0;
     std::optional<RobotId> last_field_robot;
+    std::optional<RobotId> keeper;
     for (const RobotState& r : simulator_.robots()) {
       if (r.id.team != team) continue;
       ++present;
-      if (r.id.id != info.goalkeeper()) last_field_robot = r.id;
+      (r.id.id != info.goalkeeper() ? last_field_robot : keeper) = r.id;
     }
-    if (present > allowed && last_field_robot) {
+    // The keeper leaves last, when no other robot is left to take off.
+    const std::optional<RobotId> leaving = last_field_robot ? last_field_robot : keeper;
+    if (present > allowed && leaving) {
       RobotTeleport off;
-      off.id = *last_field_robot;
+      off.id = *leaving;
       off.present = false;
       (void)simulator_.teleport_robot(off);
-      sent_off_.push_back(*last_field_robot);
+      sent_off_.push_back(*leaving);
       continue;
     }
     if (present < allowed && stoppage) {
@@ -113,11 +144,14 @@ void Match::handle_robots() {
       const FieldGeometry& g = config_.sim.geometry;
       const bool blue = team == TeamColor::kBlue;
       const int side = blue == blue_on_positive_half_ ? 1 : -1;
+      const auto spot = free_reentry_spot(g, side, config_.sim.specs(team).radius,
+                                          simulator_.robots(), simulator_.ball());
+      if (!spot) continue;  // the next stoppage tick may find room
       RobotTeleport on;
       on.id = *back;
       on.present = true;
-      on.x = side * kReentryFromHalfway;
-      on.y = -(g.half_width() - kReentryInsideTouchLine);
+      on.x = spot->x();
+      on.y = spot->y();
       on.orientation = kPi / 2.0;
       if (auto error = simulator_.teleport_robot(on)) command_errors_.push_back(error->message);
       sent_off_.erase(back);
@@ -257,13 +291,60 @@ bool Match::tick() {
 
 void Match::update_summary() {
   const Referee& message = referee_.message();
+  const double t = simulator_.time();
   summary_.blue_score = message.blue().score();
   summary_.yellow_score = message.yellow().score();
   summary_.final_stage = Referee_Stage_Name(message.stage());
-  summary_.sim_seconds = simulator_.time();
+  summary_.sim_seconds = t;
   ++summary_.ticks;
   for (const GameEvent& event : referee_.new_game_events()) {
     ++summary_.events[GameEvent_Type_Name(event.type())];
+    if (event.type() == GameEvent::UNSPORTING_BEHAVIOR_MINOR) {
+      const auto team = event_team(event);
+      char when[32];
+      std::snprintf(when, sizeof when, "%.1f s ", t);
+      summary_.not_ready.push_back(when + std::string(team ? to_string(*team) : "unknown") + ": " +
+                                   event.unsporting_behavior_minor().reason());
+    }
+    if (event.type() == GameEvent::GOAL && message.stage() == Referee_Stage_PENALTY_SHOOTOUT) {
+      const auto team = event_team(event);
+      if (team == TeamColor::kBlue) ++summary_.blue_shootout_goals;
+      if (team == TeamColor::kYellow) ++summary_.yellow_shootout_goals;
+    }
+  }
+  summary_.shootout |= message.stage() == Referee_Stage_PENALTY_SHOOTOUT;
+  // How long the game stays stopped in one command (the HALT of a break is the break).
+  const std::uint32_t counter = message.command_counter();
+  if (timed_command_counter_ != counter || finished()) {
+    if (timed_command_counter_ && timed_command_is_stoppage_ &&
+        t - timed_command_start_ > summary_.longest_stoppage) {
+      summary_.longest_stoppage = t - timed_command_start_;
+      summary_.longest_stoppage_command = Referee_Command_Name(timed_command_);
+    }
+    if (timed_command_counter_ != counter) {
+      const Referee_Command c = message.command();
+      const Referee_Stage stage = message.stage();
+      const bool running = c == Referee_Command_NORMAL_START || c == Referee_Command_FORCE_START ||
+                           c == Referee_Command_DIRECT_FREE_BLUE ||
+                           c == Referee_Command_DIRECT_FREE_YELLOW;
+      const bool break_halt = c == Referee_Command_HALT && is_paused_stage(stage);
+      timed_command_counter_ = counter;
+      timed_command_start_ = t;
+      timed_command_ = c;
+      timed_command_is_stoppage_ = !running && !break_halt && stage != Referee_Stage_POST_GAME;
+    }
+  }
+  // How long a half or a break goes on after its clock ran out.
+  const Referee_Stage stage = message.stage();
+  if (stage != stage_clock_stage_) {
+    stage_clock_stage_ = stage;
+    stage_clock_out_since_.reset();
+  }
+  const bool timed_stage = is_playing_stage(stage) || is_paused_stage(stage);
+  if (timed_stage && message.stage_time_left() <= 0) {
+    if (!stage_clock_out_since_) stage_clock_out_since_ = t;
+    summary_.longest_stage_overrun =
+        std::max(summary_.longest_stage_overrun, t - *stage_clock_out_since_);
   }
   for (const SimEvent& event : tick_events_) {
     summary_.kicks += event.type == SimEventType::kKick;

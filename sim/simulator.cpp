@@ -27,8 +27,14 @@ constexpr double kAngleWrapLimit = 64.0 * kPi;
 constexpr double kMaxTeleportAngularSpeed = 100.0;
 // Chip angles must stay below vertical [degree].
 constexpr double kMaxKickAngle = 89.0;
-// How far from the ball teleport_safely puts robots (gap) [m].
+// How far from the ball teleport_safely puts robots (gap) [m], and the gap it keeps between
+// the robots it moves and every other robot [m].
 constexpr double kSafeTeleportGap = 0.01;
+constexpr double kSafeRobotGap = 0.01;
+// teleport_safely looks for a free spot round the ball in steps of this angle [rad], on rings
+// one robot radius apart, up to this many rings.
+constexpr double kSafeSpotAngleStep = kPi / 12.0;
+constexpr int kSafeSpotRings = 4;
 // Where absent robots wait: far outside any field, disabled [m].
 constexpr double kParkingDistance = 100.0;
 // A robot carries its ball-facing hull while the ball's centre is closer than this [m], and
@@ -105,8 +111,9 @@ Simulator::Simulator(const SimConfig& config) : config_(config) {
       robots_.back().set_present(false);
     }
   }
-  router_ = std::make_unique<ContactRouter>(config_.contacts, *ball_, robots_,
-                                            config_.geometry.goal_height);
+  router_ =
+      std::make_unique<ContactRouter>(config_.contacts, *ball_, robots_,
+                                      config_.geometry.goal_height, config_.geometry.wall_height);
   world_->SetContactListener(router_.get());
 
   robot_states_.reserve(robots_.size());
@@ -181,19 +188,25 @@ void Simulator::update_ball_relations() {
 }
 
 void Simulator::record_touches_and_contacts() {
+  // A robot touched the ball in this step when Box2D solved a contact between them (a hard
+  // impact may begin and end within the step) or when the ball rests within the contact
+  // tolerance of its hull at the end of it (a held or slowly pushed ball).
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     const Robot& robot = robots_[i];
-    const bool touching = robot.present() && robot.ball_relation().touching;
+    const auto index = static_cast<std::uint32_t>(i);
+    const bool contact = router_->ball_touched(index);
+    const bool touching = robot.present() && (contact || robot.ball_relation().touching);
     if (touching && !was_touching_[i]) {
       SimEvent event;
       event.type = SimEventType::kTouch;
       event.time = time_;
       event.robot = robot.id();
-      event.position = ball_->position();
+      event.position = contact ? router_->ball_touch_position(index) : ball_->position();
       events_.push_back(event);
     }
     was_touching_[i] = touching;
   }
+  router_->clear_ball_touches();
 }
 
 void Simulator::record_robot_collisions() {
@@ -316,16 +329,12 @@ SimResult Simulator::teleport_ball(const BallTeleport& t) {
   }
   ball_->teleport(position, z, velocity, vz, t.roll);
   if (t.teleport_safely) {
-    const double rb = config_.ball_radius;
-    for (Robot& robot : robots_) {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& robot = robots_[i];
       if (!robot.present()) continue;
-      const Vec2 away = robot.position() - position;
-      const double needed = robot.specs().radius + rb + kSafeTeleportGap;
-      const double distance = away.norm();
-      if (distance >= needed) continue;
-      const Vec2 direction = distance > 0.0 ? Vec2(away / distance) : Vec2(1.0, 0.0);
-      robot.body()->SetTransform(to_b2(Vec2(position + needed * direction)),
-                                 robot.body()->GetAngle());
+      const double needed = robot.specs().radius + config_.ball_radius + kSafeTeleportGap;
+      if ((robot.position() - position).norm() >= needed) continue;
+      robot.body()->SetTransform(to_b2(clear_spot(i, position, needed)), robot.body()->GetAngle());
     }
   }
   update_ball_relations();
@@ -376,6 +385,43 @@ SimResult Simulator::teleport_robot(const RobotTeleport& t) {
   update_ball_relations();
   refresh_states();
   return std::nullopt;
+}
+
+Vec2 Simulator::clear_spot(std::size_t index, const Vec2& ball, double needed) const {
+  // Straight away from the ball if that spot is free, else the nearest free one by angle, ring
+  // after ring: never into another robot or a wall.
+  const Robot& robot = robots_[index];
+  const double radius = robot.specs().radius;
+  const FieldGeometry& g = config_.geometry;
+  const auto fits = [&](const Vec2& p) {
+    if (std::abs(p.x()) > g.carpet_half_length() - radius ||
+        std::abs(p.y()) > g.carpet_half_width() - radius) {
+      return false;
+    }
+    for (std::size_t j = 0; j < robots_.size(); ++j) {
+      const Robot& other = robots_[j];
+      if (j == index || !other.present()) continue;
+      if ((other.position() - p).norm() < radius + other.specs().radius + kSafeRobotGap) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const Vec2 away = robot.position() - ball;
+  const double away_angle = away.norm() > 0.0 ? std::atan2(away.y(), away.x()) : 0.0;
+  const int steps = static_cast<int>(std::lround(kPi / kSafeSpotAngleStep));
+  for (int ring = 0; ring < kSafeSpotRings; ++ring) {
+    const double distance = needed + ring * radius;
+    for (int k = 0; k <= steps; ++k) {
+      for (const int sign : {1, -1}) {
+        const double a = away_angle + sign * k * kSafeSpotAngleStep;
+        const Vec2 p = ball + distance * Vec2(std::cos(a), std::sin(a));
+        if (fits(p)) return p;
+        if (k == 0 || k == steps) break;  // the same spot either way
+      }
+    }
+  }
+  return ball + needed * Vec2(std::cos(away_angle), std::sin(away_angle));
 }
 
 std::uint64_t Simulator::state_hash() const {

@@ -3,9 +3,11 @@
 susano_add_test(NAME sim_physics_tests
   SOURCES
     ball_physics_test.cpp
+    ball_touch_test.cpp
     determinism_test.cpp
     input_validation_test.cpp
     dribbler_test.cpp
+    field_walls_test.cpp
     kicker_test.cpp
     robot_physics_test.cpp
   LIBS susano_sim)
@@ -20,15 +22,28 @@ susano_add_test(NAME sim_vision_tests
     vision_test.cpp
   LIBS susano_sim)
 
-# Tests of the referee (referee/): game controller flow, automatic referee fouls, placement positions.
+# Tests of the referee (referee/): game controller flow, automatic referee fouls, placement
+# positions, and the conformance suite (conformance_*: one test per rule, citing it).
 susano_add_test(NAME sim_referee_tests
   SOURCES
     referee/ball_placement_test.cpp
+    referee/conformance_fouls_test.cpp
+    referee/conformance_goals_test.cpp
+    referee/conformance_placement_test.cpp
+    referee/conformance_restart_test.cpp
+    referee/conformance_stages_test.cpp
+    referee/conformance_stoppage_test.cpp
     referee/referee_flow_test.cpp
     referee/referee_fouls_test.cpp
   LIBS susano_sim)
 # The referee tests in referee/ share this folder's simulator helpers (sim_test_util.h).
 target_include_directories(sim_referee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# Tests of the match loop: determinism, observations, trace and SSL log recordings.
-susano_add_test(NAME sim_match_tests SOURCES match_test.cpp LIBS susano_sim susano_scenarios)
+# Tests of the match loop: determinism, observations, trace and SSL log recordings, robots put
+# back where they fit, whole matches to the end.
+susano_add_test(NAME sim_match_tests
+  SOURCES
+    match_test.cpp
+    robot_placement_test.cpp
+    whole_match_test.cpp
+  LIBS susano_sim susano_scenarios)
