@@ -2,6 +2,7 @@
 // controller, plus which team it is.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,13 @@
 #include "ssl_gc_referee_message.pb.h"
 
 namespace susano {
+
+/// What one robot reports back over the radio when a command reaches it (the simulation
+/// protocol's RobotFeedback). Some reports are lost on the way (realism robot_response_loss).
+struct RobotFeedback {
+  std::uint32_t id = 0;                // the robot's id in the own team
+  bool dribbler_ball_contact = false;  // the ball touches the dribbler (the light barrier)
+};
 
 struct Observation {
   double time = 0.0;  // [s] simulated time of this tick
@@ -26,6 +34,8 @@ struct Observation {
   bool geometry_is_new = false;
   /// The latest referee message, once one has been received.
   std::optional<Referee> referee;
+  /// Reports of the own team's robots that arrived since the last tick, in arrival order.
+  std::vector<RobotFeedback> feedback;
 };
 
 }  // namespace susano

@@ -261,6 +261,11 @@ TraceEvent read_event(const Json& v, const std::string& path) {
   if (const Json* id = find(v, "id")) e.id = read_robot_id(*id, join(path, "id"));
   if (const Json* speed = find(v, "speed")) e.speed = read_number(*speed, join(path, "speed"));
   if (const Json* detail = find(v, "detail")) e.detail = read_string(*detail, join(path, "detail"));
+  if (const Json* d = find(v, "direction")) e.direction = read_number(*d, join(path, "direction"));
+  if (const Json* c = find(v, "commanded_speed")) {
+    e.commanded_speed = read_number(*c, join(path, "commanded_speed"));
+  }
+  if (const Json* a = find(v, "angle")) e.angle = read_number(*a, join(path, "angle"));
   return e;
 }
 
@@ -444,6 +449,11 @@ std::string to_json_line(const TraceFrame& frame, const FieldGeometry* field_on_
     if (e.id) ej["id"] = *e.id;
     if (e.speed) ej["speed"] = finite(*e.speed, path + ".speed");
     if (!e.detail.empty()) ej["detail"] = e.detail;
+    if (e.direction) ej["direction"] = finite(*e.direction, path + ".direction");
+    if (e.commanded_speed) {
+      ej["commanded_speed"] = finite(*e.commanded_speed, path + ".commanded_speed");
+    }
+    if (e.angle) ej["angle"] = finite(*e.angle, path + ".angle");
     events.push_back(std::move(ej));
   }
   j["events"] = std::move(events);

@@ -61,8 +61,14 @@ struct TraceEvent {
   double t = 0.0;                   // [s] when it happened
   std::optional<TeamColor> team;    // the team it concerns
   std::optional<std::uint32_t> id;  // the robot it concerns
-  std::optional<double> speed;      // [m/s] ball speed of a kick
+  std::optional<double> speed;      // [m/s] ball speed of a kick (3D, the robot's own included)
   std::string detail;               // e.g. a game event type name; empty when absent
+  /// [rad] kick: direction of the ball's ground velocity in the field frame, as it left.
+  std::optional<double> direction;
+  /// [m/s] kick: the speed the command asked for, within the robot's limit.
+  std::optional<double> commanded_speed;
+  /// [rad] chip kick: the angle above the ground actually applied.
+  std::optional<double> angle;
 };
 
 /// One line of a trace: everything at one vision tick.

@@ -7,13 +7,28 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
 namespace susano {
 namespace {
+
+// An event with the members every event has.
+TraceEvent event(std::string type, double t, std::optional<TeamColor> team,
+                 std::optional<std::uint32_t> id, std::optional<double> speed, std::string detail) {
+  TraceEvent e;
+  e.type = std::move(type);
+  e.t = t;
+  e.team = team;
+  e.id = id;
+  e.speed = speed;
+  e.detail = std::move(detail);
+  return e;
+}
 
 TraceFrame full_frame() {
   TraceFrame f;
@@ -27,10 +42,16 @@ TraceFrame full_frame() {
   f.referee.yellow_score = 1;
   f.referee.designated_position = Eigen::Vector2d(1.5, -2.0);
   f.referee.stage_time_left = 123.5;
-  f.events.push_back({"kick", 12.3, TeamColor::kBlue, 3u, 5.5, ""});
+  f.events.push_back(event("kick", 12.3, TeamColor::kBlue, 3u, 5.5, ""));
   f.events.push_back(
-      {"foul", 12.31, TeamColor::kYellow, std::nullopt, std::nullopt, "BOT_CRASH_UNIQUE"});
-  f.events.push_back({"command", 12.32, std::nullopt, std::nullopt, std::nullopt, "STOP"});
+      event("foul", 12.31, TeamColor::kYellow, std::nullopt, std::nullopt, "BOT_CRASH_UNIQUE"));
+  f.events.push_back(event("command", 12.32, std::nullopt, std::nullopt, std::nullopt, "STOP"));
+  // A chip as the realism applied it: direction, commanded speed and angle.
+  TraceEvent chip = event("kick", 12.33, TeamColor::kYellow, 15u, 4.25, "chip");
+  chip.direction = -2.5;
+  chip.commanded_speed = 4.0;
+  chip.angle = 0.7853981633974483;
+  f.events.push_back(chip);
   Annotations& a = f.blue_annotations;
   a.strategy = "PassShoot";
   a.possession = "friend";
@@ -97,6 +118,9 @@ void expect_same(const TraceFrame& a, const TraceFrame& b) {
     EXPECT_EQ(a.events[i].id, b.events[i].id);
     EXPECT_EQ(a.events[i].speed, b.events[i].speed);
     EXPECT_EQ(a.events[i].detail, b.events[i].detail);
+    EXPECT_EQ(a.events[i].direction, b.events[i].direction);
+    EXPECT_EQ(a.events[i].commanded_speed, b.events[i].commanded_speed);
+    EXPECT_EQ(a.events[i].angle, b.events[i].angle);
   }
   expect_same(a.blue_annotations, b.blue_annotations);
   expect_same(a.yellow_annotations, b.yellow_annotations);
@@ -300,6 +324,8 @@ TEST(Trace, ErrorsNameTheMember) {
   EXPECT_EQ(error_field(replace(line, "[1.5,-2.0]", "[1.5]")), "referee.designated_position");
   EXPECT_EQ(error_field(replace(line, "\"speed\":5.5", "\"speed\":\"fast\"")), "events[0].speed");
   EXPECT_EQ(error_field(replace(line, "\"type\":\"kick\"", "\"type\":\"\"")), "events[0].type");
+  EXPECT_EQ(error_field(replace(line, "\"direction\":-2.5", "\"direction\":\"west\"")),
+            "events[3].direction");
   EXPECT_EQ(error_field(replace(line, "\"target\":[2.0,1.0]", "\"target\":[2.0,\"x\"]")),
             "annotations.blue.robots[0].target[1]");
   EXPECT_EQ(error_field(replace(line, "\"zeta\":\"last\"", "\"zeta\":[1]")),
