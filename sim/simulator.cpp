@@ -8,7 +8,10 @@
 
 #include <box2d/b2_world.h>
 
+#include "common/geometry.h"
+#include "sim/dribbler.h"
 #include "sim/field_bodies.h"
+#include "sim/kicker.h"
 #include "sim/robot_body.h"
 #include "sim/units.h"
 
@@ -116,8 +119,9 @@ Simulator::~Simulator() {
 void Simulator::step() {
   const double dt = config_.dt;
   for (Robot& robot : robots_) robot.apply_drive(time_, dt);
-  fire_kickers();
-  apply_dribblers();
+  fire_kickers(robots_, *ball_, time_, config_.kicker, events_);
+  apply_dribblers(robots_, *ball_, config_.dribbler,
+                  DribbleStep{config_.ball_mass, config_.ball_radius, dt});
   ball_->before_step(dt);
   world_->Step(static_cast<float>(dt), config_.velocity_iterations, config_.position_iterations);
   time_ += dt;
@@ -130,7 +134,7 @@ void Simulator::step() {
 }
 
 void Simulator::update_ball_relations() {
-  const Eigen::Vector2d ball = ball_->position();
+  const Vec2 ball = ball_->position();
   const double z = ball_->z();
   const double rb = config_.ball_radius;
   for (Robot& robot : robots_) {
@@ -143,7 +147,7 @@ void Simulator::update_ball_relations() {
     const RobotSpecs& specs = robot.specs();
     const double theta = robot.orientation();
     const double c = std::cos(theta), s = std::sin(theta);
-    const Eigen::Vector2d d = ball - robot.position();
+    const Vec2 d = ball - robot.position();
     rel.local = {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
     robot.update_ball_hull(rel.local.norm(), kHullAttachDistance, kHullDetachDistance);
     const double front = specs.center_to_dribbler;
@@ -158,8 +162,7 @@ void Simulator::update_ball_relations() {
         hull_distance = rel.local.x() - front;
         facing_front = true;
       } else {
-        hull_distance =
-            (rel.local - Eigen::Vector2d(front, std::copysign(half_width, rel.local.y()))).norm();
+        hull_distance = (rel.local - Vec2(front, std::copysign(half_width, rel.local.y()))).norm();
       }
     } else {
       hull_distance = rel.local.norm() - specs.radius;
@@ -170,67 +173,6 @@ void Simulator::update_ball_relations() {
     rel.touching = low && rel.gap <= config_.kicker.contact_tolerance;
     rel.front_contact = facing_front && on_ground && rel.gap <= config_.kicker.contact_tolerance;
     rel.in_dribbler = facing_front && on_ground && rel.gap <= config_.dribbler.capture_gap;
-  }
-}
-
-void Simulator::fire_kickers() {
-  for (Robot& robot : robots_) {
-    if (!robot.present() || !robot.wants_kick(time_) || !robot.ball_relation().front_contact) {
-      continue;
-    }
-    const double speed = robot.kick_speed();
-    const double angle = robot.kick_angle();
-    const Eigen::Vector2d v_xy = robot.velocity() + speed * std::cos(angle) * robot.heading();
-    const double vz = speed * std::sin(angle);
-    ball_->kick(v_xy, vz);
-    robot.kicked(time_, config_.kicker.recharge_time);
-    SimEvent event;
-    event.type = SimEventType::kKick;
-    event.time = time_;
-    event.robot = robot.id();
-    event.position = ball_->position();
-    event.speed = std::sqrt(v_xy.squaredNorm() + vz * vz);
-    event.kick_angle = angle * 180.0 / kPi;
-    events_.push_back(event);
-    // One kick per step: the ball has left every other front.
-    return;
-  }
-}
-
-void Simulator::apply_dribblers() {
-  if (ball_->airborne()) return;
-  const double m = config_.ball_mass;
-  const double dt = config_.dt;
-  const double rb = config_.ball_radius;
-  const Eigen::Vector2d ball_position = ball_->position();
-  const Eigen::Vector2d ball_velocity = ball_->velocity();
-  for (Robot& robot : robots_) {
-    if (!robot.present() || !robot.dribbler_on() || !robot.ball_relation().in_dribbler) continue;
-    const double theta = robot.orientation();
-    const double c = std::cos(theta), s = std::sin(theta);
-    const Eigen::Vector2d forward(c, s), left(-s, c);
-    // The hold point, at the centre of the front, and its velocity on the turning robot.
-    const Eigen::Vector2d arm = (robot.specs().center_to_dribbler + rb) * forward;
-    const Eigen::Vector2d hold = robot.position() + arm;
-    const double omega = robot.angular_velocity();
-    const Eigen::Vector2d hold_velocity =
-        robot.velocity() + omega * Eigen::Vector2d(-arm.y(), arm.x());
-    const Eigen::Vector2d wanted =
-        hold_velocity + (hold - ball_position) / config_.dribbler.centring_time;
-    const Eigen::Vector2d force = m * (wanted - ball_velocity) / dt;
-    // The roller only pulls and centres: pushing the ball away is the front's job.
-    double f_forward = std::min(force.dot(forward), 0.0);
-    double f_left = force.dot(left);
-    const double magnitude = std::hypot(f_forward, f_left);
-    if (magnitude > config_.dribbler.grip_force) {
-      const double scale = config_.dribbler.grip_force / magnitude;
-      f_forward *= scale;
-      f_left *= scale;
-    }
-    const Eigen::Vector2d grip = f_forward * forward + f_left * left;
-    ball_->add_force(grip);
-    robot.body()->ApplyForce(force_to_b2(-grip), to_b2(hold), true);
-    ball_->set_held(true);
   }
 }
 
@@ -358,10 +300,8 @@ SimResult Simulator::teleport_ball(const BallTeleport& t) {
     if (value && !std::isfinite(*value)) return nonfinite(prefix + name, *value);
   }
   const BallState current = ball_->state();
-  const Eigen::Vector2d position(t.x.value_or(current.position.x()),
-                                 t.y.value_or(current.position.y()));
-  const Eigen::Vector2d velocity(t.vx.value_or(current.velocity.x()),
-                                 t.vy.value_or(current.velocity.y()));
+  const Vec2 position(t.x.value_or(current.position.x()), t.y.value_or(current.position.y()));
+  const Vec2 velocity(t.vx.value_or(current.velocity.x()), t.vy.value_or(current.velocity.y()));
   const double z = t.z.value_or(current.z);
   const double vz = t.vz.value_or(current.vz);
   const FieldGeometry& g = config_.geometry;
@@ -381,13 +321,12 @@ SimResult Simulator::teleport_ball(const BallTeleport& t) {
     const double rb = config_.ball_radius;
     for (Robot& robot : robots_) {
       if (!robot.present()) continue;
-      const Eigen::Vector2d away = robot.position() - position;
+      const Vec2 away = robot.position() - position;
       const double needed = robot.specs().radius + rb + kSafeTeleportGap;
       const double distance = away.norm();
       if (distance >= needed) continue;
-      const Eigen::Vector2d direction =
-          distance > 0.0 ? Eigen::Vector2d(away / distance) : Eigen::Vector2d(1.0, 0.0);
-      robot.body()->SetTransform(to_b2(Eigen::Vector2d(position + needed * direction)),
+      const Vec2 direction = distance > 0.0 ? Vec2(away / distance) : Vec2(1.0, 0.0);
+      robot.body()->SetTransform(to_b2(Vec2(position + needed * direction)),
                                  robot.body()->GetAngle());
     }
   }
@@ -423,8 +362,8 @@ SimResult Simulator::teleport_robot(const RobotTeleport& t) {
     refresh_states();
     return std::nullopt;
   }
-  const Eigen::Vector2d old_position = robot.present() ? robot.position() : Eigen::Vector2d::Zero();
-  const Eigen::Vector2d position(t.x.value_or(old_position.x()), t.y.value_or(old_position.y()));
+  const Vec2 old_position = robot.present() ? robot.position() : Vec2::Zero();
+  const Vec2 position(t.x.value_or(old_position.x()), t.y.value_or(old_position.y()));
   const double orientation = t.orientation.value_or(robot.present() ? robot.orientation() : 0.0);
   const FieldGeometry& g = config_.geometry;
   if (std::abs(position.x()) > g.carpet_half_length() ||
@@ -440,7 +379,7 @@ SimResult Simulator::teleport_robot(const RobotTeleport& t) {
   if (!robot.present()) robot.set_present(true);
   b2Body* body = robot.body();
   body->SetTransform(to_b2(position), static_cast<float>(std::remainder(orientation, 2.0 * kPi)));
-  body->SetLinearVelocity(to_b2(Eigen::Vector2d(t.v_x, t.v_y)));
+  body->SetLinearVelocity(to_b2(Vec2(t.v_x, t.v_y)));
   body->SetAngularVelocity(static_cast<float>(t.v_angular));
   update_ball_relations();
   refresh_states();
