@@ -15,8 +15,8 @@
 #include "scenarios/scripted/controller_registry.h"
 #include "sim/log_recorder.h"
 #include "sim/match.h"
+#include "sim/realism.h"
 #include "sim/trace_recorder.h"
-#include "sim/vision_realism.h"
 
 namespace susano::cli {
 
@@ -50,6 +50,10 @@ void print_summary(const sim::MatchSummary& s, const MatchOptions& o, double wal
   std::printf("game events:%s\n", s.events.empty() ? " none" : "");
   for (const auto& [type, count] : s.events) std::printf("  %-40s %d\n", type.c_str(), count);
   if (s.command_errors > 0) std::printf("rejected robot commands: %d\n", s.command_errors);
+  if (s.commands_lost > 0 || s.responses_lost > 0) {
+    std::printf("radio: %d robot commands and %d reports lost\n", s.commands_lost,
+                s.responses_lost);
+  }
   std::printf("simulated %.1f s in %.2f s of wall time: %.0f times real time\n", s.sim_seconds,
               wall_seconds, factor);
 }
@@ -156,12 +160,13 @@ void add_match_command(CLI::App& app, int& exit_code) {
       ->check(finite_number())
       ->check(CLI::Range(1.0, 3600.0))
       ->capture_default_str();
-  sub->add_option("--seed", o->seed, "Seed of every random choice (vision noise)")
+  sub->add_option("--seed", o->seed, "Seed of every random choice (vision, radio, robots)")
       ->check(unsigned_integer())
       ->capture_default_str();
   std::vector<std::string> realisms;
   for (std::string_view name : sim::realism_preset_names()) realisms.emplace_back(name);
-  sub->add_option("--realism", o->realism, "Vision realism preset")
+  sub->add_option("--realism", o->realism,
+                  "Realism preset of vision, radio and robots (docs/realism.md)")
       ->check(CLI::IsMember(realisms))
       ->capture_default_str();
   std::string fields;
@@ -169,7 +174,9 @@ void add_match_command(CLI::App& app, int& exit_code) {
     fields += (fields.empty() ? "" : ", ") + std::string(f.name);
   }
   sub->add_option("--realism-set", o->realism_overrides,
-                  "Override one realism field, NAME=VALUE (repeatable); fields: " + fields);
+                  "Override one realism field by its protocol name (or short alias), NAME=VALUE "
+                  "(repeatable; flags true or false); fields: " +
+                      fields);
   sub->add_option("--ball-placement", o->ball_placement,
                   "Who places the ball for free kicks: the simulator, or the teams (as in a real "
                   "match, falling back to the simulator when both fail)")

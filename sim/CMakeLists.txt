@@ -2,6 +2,7 @@
 # referee), the simulated vision and the match loop.
 add_library(susano_sim
   ball.cpp
+  ball_visibility.cpp
   camera.cpp
   contact_router.cpp
   dribbler.cpp
@@ -11,7 +12,9 @@ add_library(susano_sim
   match.cpp
   motion_control.cpp
   packet_delay_queue.cpp
+  radio_link.cpp
   random.cpp
+  realism.cpp
   referee/autoref.cpp
   referee/ball_placement.cpp
   referee/continuation.cpp
@@ -31,7 +34,6 @@ add_library(susano_sim
   trace_recorder.cpp
   vision.cpp
   vision_geometry.cpp
-  vision_realism.cpp
   wheel_kinematics.cpp
 )
 target_link_libraries(susano_sim

@@ -16,9 +16,15 @@ namespace {
 constexpr std::size_t kMaxRobotContactsPerStep = 256;
 }  // namespace
 
-ContactRouter::ContactRouter(const ContactParams& params, const Ball& ball,
-                             const std::vector<Robot>& robots, double goal_height)
-    : params_(params), ball_(ball), robots_(robots), goal_height_(goal_height) {
+ContactRouter::ContactRouter(const ContactParams& params, const Ball& ball, double ball_radius,
+                             const std::vector<Robot>& robots, double goal_height,
+                             DribblerModel dribbler)
+    : params_(params),
+      ball_(ball),
+      ball_radius_(ball_radius),
+      robots_(robots),
+      goal_height_(goal_height),
+      dribbler_(dribbler) {
   robot_contacts_.reserve(kMaxRobotContactsPerStep);
 }
 
@@ -35,9 +41,11 @@ void ContactRouter::BeginContact(b2Contact* contact) {
         friction = params_.ball_robot_friction;
         break;
       case FixtureKind::kRobotFront:
-        restitution = robots_[b.robot_index].dribbler_on()
-                          ? params_.ball_front_restitution_dribbling
-                          : params_.ball_front_restitution;
+        restitution =
+            robots_[b.robot_index].dribbler_on()
+                ? dribbling_front_restitution(robots_[b.robot_index], ball_, ball_radius_,
+                                              dribbler_, params_.ball_front_restitution_dribbling)
+                : params_.ball_front_restitution;
         friction = params_.ball_front_friction;
         break;
       case FixtureKind::kWall:

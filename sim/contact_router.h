@@ -8,6 +8,7 @@
 #include <box2d/b2_world_callbacks.h>
 
 #include "common/geometry.h"
+#include "sim/dribbler.h"
 #include "sim/sim_config.h"
 
 namespace susano::sim {
@@ -26,8 +27,9 @@ struct RobotContactBegin {
 
 class ContactRouter : public b2ContactListener {
  public:
-  ContactRouter(const ContactParams& params, const Ball& ball, const std::vector<Robot>& robots,
-                double goal_height);
+  /// `ball_radius` [m] and the dribbler model decide how a ball bounces off a turning dribbler.
+  ContactRouter(const ContactParams& params, const Ball& ball, double ball_radius,
+                const std::vector<Robot>& robots, double goal_height, DribblerModel dribbler);
 
   void BeginContact(b2Contact* contact) override;
   void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override;
@@ -39,8 +41,10 @@ class ContactRouter : public b2ContactListener {
  private:
   const ContactParams& params_;
   const Ball& ball_;
+  double ball_radius_;
   const std::vector<Robot>& robots_;
   double goal_height_;
+  DribblerModel dribbler_;
   std::vector<RobotContactBegin> robot_contacts_;
 };
 

@@ -22,6 +22,14 @@ constexpr double kReentryFromHalfway = 0.5;
 constexpr double kReentryInsideTouchLine = 0.15;
 constexpr double kPi = 3.14159265358979323846;
 
+// The default camera layout with the realism's overlap: each camera reports camera_overlap past
+// each border, so two cameras share a strip twice that wide.
+CameraLayout camera_layout(const VisionRealism& realism) {
+  CameraLayout layout;
+  layout.overlap = 2.0 * realism.camera_overlap;
+  return layout;
+}
+
 void fold_hash(std::uint64_t& hash, std::uint64_t value) {
   constexpr std::uint64_t kMix = 0x9e3779b97f4a7c15ull;
   hash ^= value + kMix + (hash << 6) + (hash >> 2);
@@ -46,6 +54,7 @@ std::optional<std::string> MatchConfig::validate() const {
   if (robots_per_team > static_cast<int>(kMaxRobotId) + 1 || robots_per_team < -1) {
     return "robots_per_team must be between 0 and " + std::to_string(kMaxRobotId + 1);
   }
+  if (auto problem = realism_problem(realism)) return problem;
   return std::nullopt;
 }
 
@@ -55,9 +64,11 @@ Match::Match(MatchConfig config, Controller& blue, Controller& yellow)
         config.referee.geometry = config.sim.geometry;
         return config;
       }()),
-      simulator_(config_.sim),
-      vision_(default_cameras(config_.sim.geometry, config_.sim.geometry.division), config_.realism,
-              config_.sim.geometry, config_.sim.ball_model, config_.seed,
+      simulator_(config_.sim, config_.realism.robot, config_.seed),
+      radio_(config_.realism.radio, config_.seed),
+      vision_(default_cameras(config_.sim.geometry, config_.sim.geometry.division,
+                              camera_layout(config_.realism.vision)),
+              config_.realism.vision, config_.sim.geometry, config_.sim.ball_model, config_.seed,
               VisionOptions{config_.sim.robot_specs}),
       referee_(config_.referee),
       blue_(blue),
@@ -169,21 +180,32 @@ void Match::build_observation(TeamColor team, Observation& observation) const {
   observation.own_color = team;
   const bool blue_positive = referee_.message().blue_team_on_positive_half();
   observation.own_goal_on_positive_x = team == TeamColor::kBlue ? blue_positive : !blue_positive;
+  const std::span<const RobotFeedback> reports = radio_.feedback(team);
+  observation.feedback.assign(reports.begin(), reports.end());
 }
 
 void Match::apply_commands(TeamColor team, const TeamCommand& command) {
-  for (const RobotCommand& robot_command : command.robots) {
-    if (auto error = simulator_.command(team, robot_command)) {
-      command_errors_.push_back(error->message);
-    }
+  // Through the radio: without delay or loss each command reaches its robot at once.
+  radio_.send(team, command.robots, simulator_.time(), simulator_, command_errors_);
+}
+
+void Match::collect_radio_events() {
+  for (const SimEvent& event : radio_.events()) {
+    tick_events_.push_back(event);
+    summary_.commands_lost += event.type == SimEventType::kCommandLost;
   }
+  radio_.clear_events();
+  summary_.responses_lost = radio_.responses_lost();
 }
 
 bool Match::tick() {
   if (finished()) return false;
 
   tick_events_.clear();
+  // Errors of the previous tick were reported with it; delayed commands add theirs below.
+  command_errors_.clear();
   for (int i = 0; i < config_.steps_per_tick; ++i) {
+    radio_.deliver(simulator_.time(), simulator_, command_errors_);
     simulator_.step();
     const auto events = simulator_.events();
     tick_events_.insert(tick_events_.end(), events.begin(), events.end());
@@ -194,7 +216,6 @@ bool Match::tick() {
   const auto robots = simulator_.robots();
 
   referee_.update(t, ball, robots, tick_events_);
-  command_errors_.clear();
   while (auto teleport = referee_.take_teleport_request()) {
     if (auto error = simulator_.teleport_ball(*teleport)) command_errors_.push_back(error->message);
   }
@@ -231,15 +252,24 @@ bool Match::tick() {
   blue_.tick(observation_, blue_command_);
   build_observation(TeamColor::kYellow, observation_);
   yellow_.tick(observation_, yellow_command_);
+  radio_.clear_feedback();
   apply_commands(TeamColor::kBlue, blue_command_);
   apply_commands(TeamColor::kYellow, yellow_command_);
+  collect_radio_events();
 
   update_summary();
   const bool new_command = last_command_counter_ != referee_.message().command_counter();
   last_command_counter_ = referee_.message().command_counter();
-  const MatchTick tick{
-      t,          simulator_,    tick_events_,    referee_.message(), referee_.new_game_events(),
-      delivered_.packets(), blue_command_, yellow_command_, command_errors_,    new_command};
+  const MatchTick tick{t,
+                       simulator_,
+                       tick_events_,
+                       referee_.message(),
+                       referee_.new_game_events(),
+                       delivered_.packets(),
+                       blue_command_,
+                       yellow_command_,
+                       command_errors_,
+                       new_command};
   for (MatchObserver* observer : observers_) observer->on_tick(tick);
 
   if (finished() && !ended_) {

@@ -14,17 +14,18 @@
 #include "common/robot_command.h"
 #include "messages_robocup_ssl_wrapper.pb.h"
 #include "sim/packet_buffer.h"
+#include "sim/radio_link.h"
+#include "sim/realism.h"
 #include "sim/referee/referee_engine.h"
 #include "sim/simulator.h"
 #include "sim/vision.h"
-#include "sim/vision_realism.h"
 
 namespace susano::sim {
 
 struct MatchConfig {
   SimConfig sim = SimConfig::for_division(Division::kB);
   RefereeConfig referee;
-  VisionRealism realism;     // default: the `none` preset
+  Realism realism;           // vision, radio and robots; default: the `none` preset
   int steps_per_tick = 3;    // physics steps per vision and controller tick (3 x 5 ms: 66.7 Hz)
   double duration = 600.0;   // [s] simulated; the match also ends at POST_GAME
   std::uint64_t seed = 1;    // every random choice of the match comes from this
@@ -38,9 +39,10 @@ struct MatchConfig {
 
 /// Everything an observer sees at one tick. References are valid during the call only.
 struct MatchTick {
-  double time = 0.0;                          // [s] simulated
-  const Simulator& simulator;                 // ground truth: ball(), robots()
-  std::span<const SimEvent> sim_events;       // touches, kicks, collisions since the last tick
+  double time = 0.0;           // [s] simulated
+  const Simulator& simulator;  // ground truth: ball(), robots()
+  /// Touches, kicks, collisions and lost commands since the last tick.
+  std::span<const SimEvent> sim_events;
   const Referee& referee;                     // the referee message of this tick
   std::span<const GameEvent> game_events;     // new game events since the last tick
   std::span<const SSL_WrapperPacket> vision;  // packets delivered to the teams this tick
@@ -71,6 +73,8 @@ struct MatchSummary {
   int kicks = 0;
   int touches = 0;
   int command_errors = 0;
+  int commands_lost = 0;   // robot commands the radio lost (realism robot_command_loss)
+  int responses_lost = 0;  // robot reports the radio lost (realism robot_response_loss)
   double sim_seconds = 0.0;
   std::uint64_t ticks = 0;
   std::string final_stage;
@@ -94,6 +98,8 @@ class Match {
   bool finished() const;
   const MatchSummary& summary() const { return summary_; }
   const Simulator& simulator() const { return simulator_; }
+  const RadioLink& radio() const { return radio_; }
+  const Vision& vision() const { return vision_; }
   const RefereeEngine& referee() const { return referee_; }
   RefereeEngine& referee() { return referee_; }
   const MatchConfig& config() const { return config_; }
@@ -105,10 +111,13 @@ class Match {
   void handle_robots();
   void build_observation(TeamColor team, Observation& observation) const;
   void apply_commands(TeamColor team, const TeamCommand& command);
+  /// Collects what the radio did (lost commands) into the tick's events.
+  void collect_radio_events();
   void update_summary();
 
   MatchConfig config_;
   Simulator simulator_;
+  RadioLink radio_;
   Vision vision_;
   RefereeEngine referee_;
   Controller& blue_;

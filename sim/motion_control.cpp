@@ -47,4 +47,36 @@ double limited_angular_acceleration(double omega, double target_omega, const Rob
   return std::clamp(wanted, -limit, limit);
 }
 
+Vec2 jerk_limited_linear_acceleration(const Vec2& velocity, const Vec2& previous,
+                                      const Vec2& target, const RobotLimits& limits, double dt) {
+  Vec2 wanted = limited_linear_acceleration(velocity, target, limits, dt);
+  Vec2 goal = target;
+  const double goal_speed = goal.norm();
+  if (goal_speed > limits.vel_absolute_max) goal *= limits.vel_absolute_max / goal_speed;
+  // Ramping the acceleration a down at the jerk limit j takes a^2 / (2 j) of velocity.
+  const double landing = std::sqrt(2.0 * limits.jerk_absolute_max * (goal - velocity).norm());
+  const double size = wanted.norm();
+  if (size > landing) wanted *= landing / size;
+  Vec2 change = wanted - previous;
+  const double step = limits.jerk_absolute_max * dt;
+  const double change_size = change.norm();
+  if (change_size > step) change *= step / change_size;
+  return previous + change;
+}
+
+double jerk_limited_angular_acceleration(double omega, double previous, double target_omega,
+                                         const RobotLimits& limits, double dt) {
+  double wanted = limited_angular_acceleration(omega, target_omega, limits, dt);
+  const double goal = std::clamp(target_omega, -limits.vel_angular_max, limits.vel_angular_max);
+  const double landing = std::sqrt(2.0 * limits.jerk_angular_max * std::abs(goal - omega));
+  wanted = std::clamp(wanted, -landing, landing);
+  const double step = limits.jerk_angular_max * dt;
+  return previous + std::clamp(wanted - previous, -step, step);
+}
+
+double lag_fraction(double tau, double dt) {
+  if (!(tau > 0.0)) return 1.0;
+  return 1.0 - std::exp(-dt / tau);
+}
+
 }  // namespace susano::sim

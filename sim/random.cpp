@@ -12,7 +12,22 @@ namespace {
 // A double has 53 significant bits; the top 53 of 64 engine bits fill them exactly.
 constexpr int kDiscardedBits = 64 - std::numeric_limits<double>::digits;
 constexpr double kTwoToMinus53 = 1.0 / static_cast<double>(std::uint64_t{1} << 53);
+// SplitMix64 (Steele, Lea, Flood 2014): the golden-ratio increment and the two mixing multipliers.
+constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ull;
+constexpr std::uint64_t kMixMultiplier1 = 0xbf58476d1ce4e5b9ull;
+constexpr std::uint64_t kMixMultiplier2 = 0x94d049bb133111ebull;
+constexpr int kMixShift1 = 30;
+constexpr int kMixShift2 = 27;
+constexpr int kMixShift3 = 31;
 }  // namespace
+
+std::uint64_t stream_seed(std::uint64_t seed, RandomStream stream) {
+  if (stream == RandomStream::kVision) return seed;
+  std::uint64_t z = seed + (static_cast<std::uint64_t>(stream) + 1) * kGoldenGamma;
+  z = (z ^ (z >> kMixShift1)) * kMixMultiplier1;
+  z = (z ^ (z >> kMixShift2)) * kMixMultiplier2;
+  return z ^ (z >> kMixShift3);
+}
 
 double Random::uniform() {
   return static_cast<double>(engine_() >> kDiscardedBits) * kTwoToMinus53;

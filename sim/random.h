@@ -1,11 +1,30 @@
-// Seeded random numbers for the simulator's realism (vision noise, missed and false detections):
-// a std::mt19937_64 with distributions written here, so that a seed always gives the same numbers.
+// Seeded random numbers for the realism (vision, radio, robots): a std::mt19937_64 with
+// distributions written here, so that a seed always gives the same numbers, and one independent
+// stream per effect.
 #pragma once
 
 #include <cstdint>
 #include <random>
 
 namespace susano::sim {
+
+/// The random streams of a match, one per effect, so that turning one effect on or off leaves the
+/// draws of every other unchanged.
+enum class RandomStream : std::uint64_t {
+  kVision,               // vision noise, missed and false detections (the match seed itself)
+  kBallArea,             // noise on the ball's image area
+  kCameraPositionError,  // the direction of each camera's calibration error
+  kKickSpeed,            // kick speed errors
+  kKickDirection,        // kick direction errors
+  kChipAngle,            // chip angle errors
+  kDribblerPull,         // the dribbler's pull limit at each capture
+  kCommandLoss,          // lost robot commands
+  kResponseLoss,         // lost robot reports
+};
+
+/// The seed of `stream` in a match seeded with `seed`: for kVision the seed itself (so the vision
+/// draws what it drew before streams existed), else a SplitMix64 mix of seed and stream.
+std::uint64_t stream_seed(std::uint64_t seed, RandomStream stream);
 
 /// Deterministic random numbers from one seed.
 ///

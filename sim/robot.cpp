@@ -14,14 +14,17 @@ namespace {
 constexpr double kDegreesToRadians = std::numbers::pi / 180.0;
 }  // namespace
 
-Robot::Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body,
-             std::uint32_t index)
+Robot::Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive,
+             const RobotRealism& realism, b2Body* body, std::uint32_t index)
     : id_(id),
       specs_(specs),
       drive_(drive),
       wheels_(specs.wheel_angles, drive.wheel_distance),
       body_(body),
-      hull_index_(index) {}
+      hull_index_(index),
+      setpoint_drive_(realism.drive_response || realism.jerk_limit),
+      jerk_limit_(realism.jerk_limit),
+      drive_response_(realism.drive_response) {}
 
 void Robot::set_present(bool present) {
   present_ = present;
@@ -32,7 +35,9 @@ void Robot::set_present(bool present) {
     dribbler_speed_ = 0.0;
     body_->SetLinearVelocity(b2Vec2_zero);
     body_->SetAngularVelocity(0.0f);
+    pull_scale_ = 1.0;
   }
+  setpoint_valid_ = false;
 }
 
 void Robot::update_ball_hull(double ball_distance, double attach_distance, double detach_distance) {
@@ -87,13 +92,52 @@ void Robot::apply_drive(double now, double dt) {
         },
         move_);
   }
-  const Vec2 acc = limited_linear_acceleration(velocity(), target, specs_.limits, dt);
-  const double alpha =
-      limited_angular_acceleration(angular_velocity(), target_omega, specs_.limits, dt);
+  Vec2 acc;
+  double alpha;
+  if (!setpoint_drive_) {
+    // The ideal controller: the commanded velocity at the acceleration limits, from the
+    // robot's actual velocity.
+    acc = limited_linear_acceleration(velocity(), target, specs_.limits, dt);
+    alpha = limited_angular_acceleration(angular_velocity(), target_omega, specs_.limits, dt);
+  } else {
+    drive_setpoint(target, target_omega, dt, acc, alpha);
+  }
   // Box2D masses are in kg, lengths in its units: F = m a, scaled like a length.
   const float mass = body_->GetMass();
   body_->ApplyForceToCenter(b2Vec2(mass * to_b2(acc.x()), mass * to_b2(acc.y())), true);
   body_->ApplyTorque(body_->GetInertia() * static_cast<float>(alpha), true);
+}
+
+void Robot::drive_setpoint(const Vec2& target, double target_omega, double dt, Vec2& acc,
+                           double& alpha) {
+  const Vec2 v = velocity();
+  const double omega = angular_velocity();
+  if (!setpoint_valid_) {
+    setpoint_velocity_ = v;
+    setpoint_omega_ = omega;
+    setpoint_acceleration_ = Vec2::Zero();
+    setpoint_alpha_ = 0.0;
+    setpoint_valid_ = true;
+  }
+  // The setpoint moves towards the command within the limits (and the jerk limits) ...
+  const RobotLimits& limits = specs_.limits;
+  if (jerk_limit_) {
+    setpoint_acceleration_ = jerk_limited_linear_acceleration(
+        setpoint_velocity_, setpoint_acceleration_, target, limits, dt);
+    setpoint_alpha_ = jerk_limited_angular_acceleration(setpoint_omega_, setpoint_alpha_,
+                                                        target_omega, limits, dt);
+  } else {
+    setpoint_acceleration_ = limited_linear_acceleration(setpoint_velocity_, target, limits, dt);
+    setpoint_alpha_ = limited_angular_acceleration(setpoint_omega_, target_omega, limits, dt);
+  }
+  setpoint_velocity_ += setpoint_acceleration_ * dt;
+  setpoint_omega_ += setpoint_alpha_ * dt;
+  // ... and the wheels follow it with their lag, never pushing harder than the limits allow.
+  const double lag = drive_response_ ? lag_fraction(specs_.drive_time_constant, dt) : 1.0;
+  const Vec2 wheels = v + lag * (setpoint_velocity_ - v);
+  const double wheels_omega = omega + lag * (setpoint_omega_ - omega);
+  acc = limited_linear_acceleration(v, wheels, limits, dt);
+  alpha = limited_angular_acceleration(omega, wheels_omega, limits, dt);
 }
 
 Vec2 Robot::position() const {

@@ -11,6 +11,7 @@
 #include "common/robot_command.h"
 #include "common/robot_specs.h"
 #include "sim/robot_body.h"
+#include "sim/robot_realism.h"
 #include "sim/sim_config.h"
 #include "sim/wheel_kinematics.h"
 
@@ -28,8 +29,9 @@ struct BallRelation {
 class Robot {
  public:
   /// `index` is the robot's place in the simulator's table, stored in its fixtures' tags.
-  Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, b2Body* body,
-        std::uint32_t index);
+  /// `realism` says whether the drive follows a jerk-limited setpoint and with what lag.
+  Robot(RobotId id, const RobotSpecs& specs, const DriveParams& drive, const RobotRealism& realism,
+        b2Body* body, std::uint32_t index);
 
   RobotId id() const { return id_; }
   const RobotSpecs& specs() const { return specs_; }
@@ -44,6 +46,9 @@ class Robot {
   /// Applies the force and torque with which the onboard controller tracks the commanded
   /// velocity during the coming step.
   void apply_drive(double now, double dt);
+  /// Forgets the onboard controller's setpoint (after a teleport): it restarts from the robot's
+  /// velocity.
+  void reset_drive() { setpoint_valid_ = false; }
 
   /// The kicker is charged and the current command asks for a kick.
   bool wants_kick(double now) const { return kick_armed_ && now >= recharged_at_; }
@@ -54,6 +59,10 @@ class Robot {
   void kicked(double now, double recharge_time);
 
   bool dribbler_on() const { return dribbler_speed_ > 0.0; }
+  /// Factor [> 0] on the dribbler's pull limit for the ball held now (realism
+  /// dribbler_pull_noise; 1 without it).
+  double pull_scale() const { return pull_scale_; }
+  void set_pull_scale(double scale) { pull_scale_ = scale; }
 
   /// Gives the robot its ball-facing hull while the ball is near and takes it away when the ball
   /// is far: the hull's four fixtures would otherwise cost every robot a broad-phase update per
@@ -71,6 +80,10 @@ class Robot {
   Vec2 heading() const;
 
  private:
+  /// The realistic controller: the acceleration `acc` [m/s^2] and `alpha` [rad/s^2] with which
+  /// the wheels follow the setpoint, itself moved towards the target this step.
+  void drive_setpoint(const Vec2& target, double target_omega, double dt, Vec2& acc, double& alpha);
+
   RobotId id_;
   RobotSpecs specs_;
   DriveParams drive_;
@@ -88,6 +101,17 @@ class Robot {
   double recharged_at_ = 0.0;    // [s]
   double dribbler_speed_ = 0.0;  // [rpm]
   BallRelation ball_relation_;
+  double pull_scale_ = 1.0;
+
+  // The onboard controller's setpoint, when the realism asks for a jerk limit or a wheel lag.
+  bool setpoint_drive_ = false;  // follow a setpoint at all (else the ideal controller)
+  bool jerk_limit_ = false;
+  bool drive_response_ = false;  // the wheels lag behind the setpoint (specs.drive_time_constant)
+  bool setpoint_valid_ = false;
+  Vec2 setpoint_velocity_ = Vec2::Zero();      // [m/s] field frame
+  Vec2 setpoint_acceleration_ = Vec2::Zero();  // [m/s^2] of the last step
+  double setpoint_omega_ = 0.0;                // [rad/s]
+  double setpoint_alpha_ = 0.0;                // [rad/s^2] of the last step
 };
 
 }  // namespace susano::sim

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "common/geometry.h"
+
 namespace susano::sim {
 
 SimConfig SimConfig::for_division(Division division) {
@@ -30,18 +32,29 @@ std::optional<std::string> fraction(const char* name, double value) {
 }
 
 std::optional<std::string> check_specs(const RobotSpecs& s) {
-  for (const auto& [name, value] : {std::pair{"robot radius", s.radius},
-                                    {"robot height", s.height},
-                                    {"robot mass", s.mass},
-                                    {"center_to_dribbler", s.center_to_dribbler},
-                                    {"acc_speedup_absolute_max", s.limits.acc_speedup_absolute_max},
-                                    {"acc_speedup_angular_max", s.limits.acc_speedup_angular_max},
-                                    {"acc_brake_absolute_max", s.limits.acc_brake_absolute_max},
-                                    {"acc_brake_angular_max", s.limits.acc_brake_angular_max},
-                                    {"vel_absolute_max", s.limits.vel_absolute_max},
-                                    {"vel_angular_max", s.limits.vel_angular_max}}) {
+  for (const auto& [name, value] :
+       {std::pair{"robot radius", s.radius},
+        {"robot height", s.height},
+        {"robot mass", s.mass},
+        {"center_to_dribbler", s.center_to_dribbler},
+        {"acc_speedup_absolute_max", s.limits.acc_speedup_absolute_max},
+        {"acc_speedup_angular_max", s.limits.acc_speedup_angular_max},
+        {"acc_brake_absolute_max", s.limits.acc_brake_absolute_max},
+        {"acc_brake_angular_max", s.limits.acc_brake_angular_max},
+        {"vel_absolute_max", s.limits.vel_absolute_max},
+        {"vel_angular_max", s.limits.vel_angular_max},
+        {"jerk_absolute_max", s.limits.jerk_absolute_max},
+        {"jerk_angular_max", s.limits.jerk_angular_max},
+        {"dribbler max_pull_acceleration", s.dribbler.max_pull_acceleration}}) {
     if (auto p = positive(name, value)) return p;
   }
+  if (!(s.dribbler.max_retaining_angle > 0.0 && s.dribbler.max_retaining_angle < kPi / 2.0)) {
+    return "dribbler max_retaining_angle must be between 0 and pi/2 rad, got " +
+           std::to_string(s.dribbler.max_retaining_angle);
+  }
+  if (auto p = non_negative("dribbler bounce_speed", s.dribbler.bounce_speed)) return p;
+  if (auto p = fraction("dribbler roller_restitution", s.dribbler.roller_restitution)) return p;
+  if (auto p = non_negative("drive_time_constant", s.drive_time_constant)) return p;
   if (auto p = non_negative("max_linear_kick_speed", s.max_linear_kick_speed)) return p;
   if (auto p = non_negative("max_chip_kick_speed", s.max_chip_kick_speed)) return p;
   if (s.center_to_dribbler >= s.radius) {

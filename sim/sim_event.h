@@ -1,4 +1,5 @@
-// Things that happen during physics steps and that the referee and statistics need to know.
+// Things that happen during physics steps and on the radio (lost commands), and that the referee,
+// the trace and statistics need to know.
 #pragma once
 
 #include "common/geometry.h"
@@ -10,6 +11,7 @@ enum class SimEventType {
   kTouch,           // a robot started touching the ball
   kKick,            // a robot's kicker fired
   kRobotCollision,  // two robots started touching
+  kCommandLost,     // the radio lost a command for the robot (realism robot_command_loss)
 };
 
 struct SimEvent {
@@ -21,7 +23,9 @@ struct SimEvent {
   /// kKick: 3D ball speed right after the kick [m/s]. kRobotCollision: relative speed of the
   /// two robots along the line between their centres, positive when approaching [m/s].
   double speed = 0.0;
-  double kick_angle = 0.0;  // kKick: [degree] above the ground
+  double kick_angle = 0.0;       // kKick: [degree] above the ground, as applied
+  double kick_direction = 0.0;   // kKick: [rad] field-frame direction of the ball's ground velocity
+  double commanded_speed = 0.0;  // kKick: [m/s] the commanded speed within the robot's limit
   /// kRobotCollision: each robot's speed along the line between the centres towards the other
   /// [m/s].
   double robot_speed = 0.0;

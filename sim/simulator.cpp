@@ -12,6 +12,7 @@
 #include "sim/dribbler.h"
 #include "sim/field_bodies.h"
 #include "sim/kicker.h"
+#include "sim/realism.h"
 #include "sim/robot_body.h"
 #include "sim/units.h"
 
@@ -28,8 +29,6 @@ constexpr double kAngleWrapLimit = 64.0 * kPi;
 constexpr double kMaxTeleportSpeed = 20.0;
 // Largest angular speed [rad/s] a teleport may give.
 constexpr double kMaxTeleportAngularSpeed = 100.0;
-// Chip angles must stay below vertical [degree].
-constexpr double kMaxKickAngle = 89.0;
 // How far from the ball teleport_safely puts robots (gap) [m].
 constexpr double kSafeTeleportGap = 0.01;
 // Where absent robots wait: far outside any field, disabled [m].
@@ -42,6 +41,10 @@ constexpr double kHullAttachDistance = 0.3;
 constexpr double kHullDetachDistance = 0.4;
 // Distance standing for "no ball anywhere near" [m].
 constexpr double kNoBall = 1e9;
+// The dribbler's pull limit varies per capture (realism dribbler_pull_noise) within these
+// factors: never nothing, never more than twice the specs.
+constexpr double kMinPullScale = 0.25;
+constexpr double kMaxPullScale = 2.0;
 
 std::string team_robot(RobotId id) {
   return std::string(to_string(id.team)) + " " + std::to_string(id.id);
@@ -84,8 +87,16 @@ void hash_value(std::uint64_t& hash, T value) {
 
 }  // namespace
 
-Simulator::Simulator(const SimConfig& config) : config_(config) {
+Simulator::Simulator(const SimConfig& config, const RobotRealism& realism, std::uint64_t seed)
+    : config_(config),
+      realism_(realism),
+      dribbler_model_(dribbler_model(realism)),
+      kick_noise_(realism, seed),
+      pull_random_(stream_seed(seed, RandomStream::kDribblerPull)) {
   if (auto problem = config_.validate()) throw std::invalid_argument("SimConfig: " + *problem);
+  if (auto problem = realism_problem(realism_)) {
+    throw std::invalid_argument("robot realism: " + *problem);
+  }
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
   create_field_bodies(*world_, config_.geometry);
@@ -97,12 +108,13 @@ Simulator::Simulator(const SimConfig& config) : config_(config) {
       const RobotId robot_id{team, id};
       const b2Vec2 parking(to_b2(kParkingDistance + slot(robot_id)), to_b2(kParkingDistance));
       b2Body* body = create_robot_body(*world_, config_.specs(team), slot(robot_id), parking, 0.0f);
-      robots_.emplace_back(robot_id, config_.specs(team), config_.drive, body, slot(robot_id));
+      robots_.emplace_back(robot_id, config_.specs(team), config_.drive, realism_, body,
+                           slot(robot_id));
       robots_.back().set_present(false);
     }
   }
-  router_ = std::make_unique<ContactRouter>(config_.contacts, *ball_, robots_,
-                                            config_.geometry.goal_height);
+  router_ = std::make_unique<ContactRouter>(config_.contacts, *ball_, config_.ball_radius, robots_,
+                                            config_.geometry.goal_height, dribbler_model_);
   world_->SetContactListener(router_.get());
 
   robot_states_.reserve(robots_.size());
@@ -119,9 +131,9 @@ Simulator::~Simulator() {
 void Simulator::step() {
   const double dt = config_.dt;
   for (Robot& robot : robots_) robot.apply_drive(time_, dt);
-  fire_kickers(robots_, *ball_, time_, config_.kicker, events_);
+  fire_kickers(robots_, *ball_, time_, config_.kicker, kick_noise_, events_);
   apply_dribblers(robots_, *ball_, config_.dribbler,
-                  DribbleStep{config_.ball_mass, config_.ball_radius, dt});
+                  DribbleStep{config_.ball_mass, config_.ball_radius, dt}, dribbler_model_);
   ball_->before_step(dt);
   world_->Step(static_cast<float>(dt), config_.velocity_iterations, config_.position_iterations);
   time_ += dt;
@@ -145,6 +157,7 @@ void Simulator::update_ball_relations() {
       continue;
     }
     const RobotSpecs& specs = robot.specs();
+    const bool was_in_dribbler = rel.in_dribbler;
     const double theta = robot.orientation();
     const double c = std::cos(theta), s = std::sin(theta);
     const Vec2 d = ball - robot.position();
@@ -173,6 +186,11 @@ void Simulator::update_ball_relations() {
     rel.touching = low && rel.gap <= config_.kicker.contact_tolerance;
     rel.front_contact = facing_front && on_ground && rel.gap <= config_.kicker.contact_tolerance;
     rel.in_dribbler = facing_front && on_ground && rel.gap <= config_.dribbler.capture_gap;
+    if (rel.in_dribbler && !was_in_dribbler && realism_.dribbler_pull_noise > 0.0) {
+      // A new capture: this time the roller grips the ball a little better or worse.
+      const double scale = 1.0 + pull_random_.normal(realism_.dribbler_pull_noise);
+      robot.set_pull_scale(std::clamp(scale, kMinPullScale, kMaxPullScale));
+    }
   }
 }
 
@@ -381,6 +399,7 @@ SimResult Simulator::teleport_robot(const RobotTeleport& t) {
   body->SetTransform(to_b2(position), static_cast<float>(std::remainder(orientation, 2.0 * kPi)));
   body->SetLinearVelocity(to_b2(Vec2(t.v_x, t.v_y)));
   body->SetAngularVelocity(static_cast<float>(t.v_angular));
+  robot.reset_drive();
   update_ball_relations();
   refresh_states();
   return std::nullopt;

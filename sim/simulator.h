@@ -14,7 +14,11 @@
 #include "sim/ball.h"
 #include "sim/body_state.h"
 #include "sim/contact_router.h"
+#include "sim/dribbler.h"
+#include "sim/kicker.h"
+#include "sim/random.h"
 #include "sim/robot.h"
+#include "sim/robot_realism.h"
 #include "sim/sim_config.h"
 #include "sim/sim_error.h"
 #include "sim/sim_event.h"
@@ -26,13 +30,19 @@ namespace susano::sim {
 
 class Simulator {
  public:
-  /// Throws std::invalid_argument when the configuration is invalid (SimConfig::validate).
-  explicit Simulator(const SimConfig& config);
+  /// Throws std::invalid_argument when the configuration is invalid (SimConfig::validate) or the
+  /// realism is (realism_problem). The robots' random imperfections draw from streams of `seed`.
+  explicit Simulator(const SimConfig& config, const RobotRealism& realism = {},
+                     std::uint64_t seed = kDefaultSeed);
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
+  /// Seed of a simulator that is not given one.
+  static constexpr std::uint64_t kDefaultSeed = 1;
+
   const SimConfig& config() const { return config_; }
+  const RobotRealism& realism() const { return realism_; }
   /// Simulated time [s] since construction.
   double time() const { return time_; }
   /// Number of steps taken.
@@ -76,6 +86,10 @@ class Simulator {
   void refresh_states();
 
   SimConfig config_;
+  RobotRealism realism_;
+  DribblerModel dribbler_model_;
+  KickNoise kick_noise_;
+  Random pull_random_;  // the dribbler's pull limit at each capture
   std::unique_ptr<b2World> world_;
   std::unique_ptr<Ball> ball_;
   std::vector<Robot> robots_;  // all slots; bodies of absent robots are disabled

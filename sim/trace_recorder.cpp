@@ -1,5 +1,8 @@
 #include "sim/trace_recorder.h"
 
+#include <string>
+#include <utility>
+
 #include "common/geometry.h"
 #include "sim/referee/game_events.h"
 
@@ -9,6 +12,15 @@ namespace {
 
 constexpr double kMetresPerMillimetre = 0.001;
 constexpr double kSecondsPerMicrosecond = 1e-6;
+
+// An event of no team or robot, with `detail`.
+TraceEvent plain_event(std::string type, double t, std::string detail) {
+  TraceEvent line;
+  line.type = std::move(type);
+  line.t = t;
+  line.detail = std::move(detail);
+  return line;
+}
 
 TraceEvent sim_event_line(const SimEvent& e) {
   TraceEvent line;
@@ -22,12 +34,20 @@ TraceEvent sim_event_line(const SimEvent& e) {
     case SimEventType::kKick:
       line.type = "kick";
       line.speed = e.speed;
-      if (e.kick_angle > 0.0) line.detail = "chip";
+      line.direction = e.kick_direction;
+      line.commanded_speed = e.commanded_speed;
+      if (e.kick_angle > 0.0) {
+        line.detail = "chip";
+        line.angle = to_radians(e.kick_angle);
+      }
       break;
     case SimEventType::kRobotCollision:
       line.type = "collision";
       line.speed = e.speed;
       line.detail = std::string(to_string(e.other.team)) + " " + std::to_string(e.other.id);
+      break;
+    case SimEventType::kCommandLost:
+      line.type = "command_lost";
       break;
   }
   return line;
@@ -84,8 +104,7 @@ void make_trace_frame(const MatchTick& tick, TraceFrame& frame) {
   }
   frame.events.clear();
   if (tick.new_referee_command) {
-    frame.events.push_back(
-        {"command", tick.time, std::nullopt, std::nullopt, std::nullopt, frame.referee.command});
+    frame.events.push_back(plain_event("command", tick.time, frame.referee.command));
   }
   for (const SimEvent& e : tick.sim_events) frame.events.push_back(sim_event_line(e));
   for (const GameEvent& e : tick.game_events) {
@@ -97,8 +116,7 @@ void make_trace_frame(const MatchTick& tick, TraceFrame& frame) {
     frame.events.push_back(std::move(line));
   }
   for (const std::string& error : tick.command_errors) {
-    frame.events.push_back(
-        {"command_error", tick.time, std::nullopt, std::nullopt, std::nullopt, error});
+    frame.events.push_back(plain_event("command_error", tick.time, error));
   }
   frame.blue_annotations = tick.blue.annotations;
   frame.yellow_annotations = tick.yellow.annotations;

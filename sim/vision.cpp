@@ -1,6 +1,8 @@
 // Detection frames from the true state: region test per camera, realism draws in a fixed order
-// (per camera: ball miss, ball noise; per robot: miss, noise, angle noise, false ball), the
-// camera's projection of an airborne ball, millimetres on the wire, a queue for the delay.
+// (per camera: ball miss, ball noise; per robot: miss, noise, angle noise, false ball; the ball
+// area noise and the camera position errors from streams of their own), the ball hidden behind
+// robots, the camera's projection of an airborne ball, millimetres on the wire, a queue for the
+// delay.
 #include "sim/vision.h"
 
 #include <algorithm>
@@ -11,6 +13,8 @@
 #include <stdexcept>
 
 #include "common/geometry.h"
+#include "sim/ball_visibility.h"
+#include "sim/realism.h"
 #include "sim/vision_geometry.h"
 
 namespace susano::sim {
@@ -32,6 +36,7 @@ constexpr double kTimeTolerance = 1e-9;
 constexpr double kExpectedCapturePeriod = 0.015;
 /// Queue slots beyond the frames in flight: the geometry packet and rounding.
 constexpr std::size_t kSpareQueueSlots = 2;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 float mm(double metres) {
   return static_cast<float>(metres * kMillimetresPerMetre);
@@ -91,7 +96,8 @@ Vision::Vision(std::vector<Camera> cameras, VisionRealism realism, FieldGeometry
       realism_(checked(realism)),
       field_(field),
       options_(options),
-      random_(seed),
+      random_(stream_seed(seed, RandomStream::kVision)),
+      area_random_(stream_seed(seed, RandomStream::kBallArea)),
       queue_(initial_queue_capacity(cameras_.size(), realism_.vision_delay)) {
   if (cameras_.empty()) throw std::invalid_argument("vision: at least one camera is needed");
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
@@ -110,6 +116,34 @@ Vision::Vision(std::vector<Camera> cameras, VisionRealism realism, FieldGeometry
   check_options(options_, cameras_, field_);
   geometry_ = vision_geometry_data(field_, ball_model, cameras_);
   frame_numbers_.assign(cameras_.size(), 0);
+  // Each camera's reports are shifted from the field's centre towards it (ER-Force's
+  // positionOffsetForCamera); a camera right above the centre has no such direction.
+  object_offsets_.assign(cameras_.size(), Vec2::Zero());
+  for (std::size_t i = 0; i < cameras_.size(); ++i) {
+    const Vec2 towards = cameras_[i].position.head<2>();
+    if (realism_.object_position_offset > 0.0 && towards.norm() > 0.0) {
+      object_offsets_[i] = realism_.object_position_offset * towards.normalized();
+    }
+  }
+  // The reported camera positions are off by camera_position_error, in a direction uniform on the
+  // sphere drawn per camera.
+  if (realism_.camera_position_error > 0.0) {
+    Random direction_random(stream_seed(seed, RandomStream::kCameraPositionError));
+    for (SSL_GeometryCameraCalibration& calibration : *geometry_.mutable_calib()) {
+      const double z = 2.0 * direction_random.uniform() - 1.0;
+      const double azimuth = kTwoPi * direction_random.uniform();
+      const double across = std::sqrt(1.0 - z * z);
+      const Eigen::Vector3d error =
+          realism_.camera_position_error *
+          Eigen::Vector3d(across * std::cos(azimuth), across * std::sin(azimuth), z);
+      calibration.set_derived_camera_world_tx(calibration.derived_camera_world_tx() +
+                                              mm(error.x()));
+      calibration.set_derived_camera_world_ty(calibration.derived_camera_world_ty() +
+                                              mm(error.y()));
+      calibration.set_derived_camera_world_tz(calibration.derived_camera_world_tz() +
+                                              mm(error.z()));
+    }
+  }
 }
 
 void Vision::capture(double t, const BallState& ball, std::span<const RobotState> robots) {
@@ -167,11 +201,20 @@ void Vision::fill_frame(std::size_t camera_index, double t, double elapsed, cons
   frame.set_camera_id(camera.id);
 
   const double radius = field_.ball_radius;
+  const Vec2& offset = object_offsets_[camera_index];
   if (ball.position.allFinite() && std::isfinite(ball.z) && camera.region.contains(ball.position) &&
       !random_.bernoulli(realism_.missing_ball)) {
-    const Eigen::Vector3d centre(ball.position.x(), ball.position.y(),
-                                 std::max(ball.z, 0.0) + radius);
-    add_ball(camera, centre, realism_.ball_noise, frame);
+    Eigen::Vector3d centre(ball.position.x(), ball.position.y(), std::max(ball.z, 0.0) + radius);
+    double visible = 1.0;
+    if (realism_.invisible_ball) {
+      const BallVisibility view =
+          ball_visibility(camera.position, centre, radius, robots, options_.robot_specs);
+      visible = view.fraction;
+      centre = view.centre;
+    }
+    if (!realism_.invisible_ball || visible >= realism_.ball_visibility_threshold) {
+      add_ball(camera, centre, offset, visible, realism_.ball_noise, frame);
+    }
   }
 
   const double false_ball_probability = realism_.dribbler_ball_detections * elapsed;
@@ -180,20 +223,20 @@ void Vision::fill_frame(std::size_t camera_index, double t, double elapsed, cons
         !camera.region.contains(robot.position)) {
       continue;
     }
-    if (!random_.bernoulli(realism_.missing_robot)) add_robot(camera, robot, frame);
+    if (!random_.bernoulli(realism_.missing_robot)) add_robot(camera, robot, offset, frame);
     if (random_.bernoulli(false_ball_probability)) {
       // At the right corner of the flat front, where the ER-Force simulator puts them.
       const RobotSpecs& specs = options_.robot_specs[static_cast<int>(robot.id.team)];
       const Vec2 corner_local(specs.center_to_dribbler, -specs.dribbler_width() / 2.0);
       const Vec2 corner = robot.position + rotate(corner_local, robot.orientation);
-      add_ball(camera, {corner.x(), corner.y(), radius}, realism_.ball_noise, frame);
+      add_ball(camera, {corner.x(), corner.y(), radius}, offset, 1.0, realism_.ball_noise, frame);
     }
   }
   if (frame.balls_size() > 1) shuffle_balls(frame);
 }
 
-void Vision::add_ball(const Camera& camera, const Eigen::Vector3d& centre, double noise,
-                      SSL_DetectionFrame& frame) {
+void Vision::add_ball(const Camera& camera, const Eigen::Vector3d& centre, const Vec2& offset,
+                      double visible, double noise, SSL_DetectionFrame& frame) {
   const double radius = field_.ball_radius;
   // SSL-Vision maps a ball blob to the plane of a ground ball's centre (its ball z-height), so
   // the camera reports where its ray through the ball's centre meets that plane:
@@ -204,6 +247,7 @@ void Vision::add_ball(const Camera& camera, const Eigen::Vector3d& centre, doubl
   const double scale = h / (h - lift);
   const Vec2 c = camera.position.head<2>();
   Vec2 seen = c + (centre.head<2>() - c) * scale;
+  if (realism_.object_position_offset > 0.0) seen += offset;
   const double noise_x = random_.normal(noise);
   const double noise_y = random_.normal(noise);
   seen += Vec2(noise_x, noise_y);
@@ -219,15 +263,19 @@ void Vision::add_ball(const Camera& camera, const Eigen::Vector3d& centre, doubl
   // The image of the ball: a disc of radius f r / depth pixels.
   const double depth = camera.position.z() - (lift + radius);
   const double radius_pixels = camera.focal_length * radius / depth;
-  detection.set_area(
-      static_cast<std::uint32_t>(std::lround(std::numbers::pi * radius_pixels * radius_pixels)));
+  // A partly hidden ball shows only its visible part (ER-Force: visibility times the noisy area).
+  const double area = std::numbers::pi * radius_pixels * radius_pixels +
+                      area_random_.normal(realism_.ball_area_noise);
+  detection.set_area(static_cast<std::uint32_t>(std::lround(visible * std::max(area, 0.0))));
 }
 
-void Vision::add_robot(const Camera& camera, const RobotState& robot, SSL_DetectionFrame& frame) {
+void Vision::add_robot(const Camera& camera, const RobotState& robot, const Vec2& offset,
+                       SSL_DetectionFrame& frame) {
   const RobotSpecs& specs = options_.robot_specs[static_cast<int>(robot.id.team)];
   const double noise_x = random_.normal(realism_.robot_noise);
   const double noise_y = random_.normal(realism_.robot_noise);
-  const Vec2 seen = robot.position + Vec2(noise_x, noise_y);
+  Vec2 seen = robot.position + Vec2(noise_x, noise_y);
+  if (realism_.object_position_offset > 0.0) seen += offset;
   const double orientation =
       normalize_angle(robot.orientation + random_.normal(realism_.robot_angle_noise));
 

@@ -1,6 +1,7 @@
 // Simulated SSL-Vision: every vision tick, one SSL_DetectionFrame per camera from the true
-// state (with the realism's noise, missed and false detections, and the camera's view of an
-// airborne ball), delivered after the vision delay; periodically the geometry packet.
+// state (with the realism's noise, missed, hidden and false detections, calibration errors, and
+// the camera's view of an airborne ball), delivered after the vision delay; periodically the
+// geometry packet.
 #pragma once
 
 #include <array>
@@ -78,9 +79,12 @@ class Vision {
  private:
   void fill_frame(std::size_t camera_index, double t, double elapsed, const BallState& ball,
                   std::span<const RobotState> robots, SSL_DetectionFrame& frame);
-  void add_ball(const Camera& camera, const Eigen::Vector3d& centre, double noise,
-                SSL_DetectionFrame& frame);
-  void add_robot(const Camera& camera, const RobotState& robot, SSL_DetectionFrame& frame);
+  /// `offset` [m] is the camera's object position offset, `visible` [0-1] the part of the ball
+  /// it sees.
+  void add_ball(const Camera& camera, const Eigen::Vector3d& centre, const Vec2& offset,
+                double visible, double noise, SSL_DetectionFrame& frame);
+  void add_robot(const Camera& camera, const RobotState& robot, const Vec2& offset,
+                 SSL_DetectionFrame& frame);
   void shuffle_balls(SSL_DetectionFrame& frame);
 
   std::vector<Camera> cameras_;
@@ -88,8 +92,10 @@ class Vision {
   FieldGeometry field_;
   VisionOptions options_;
   SSL_GeometryData geometry_;
-  Random random_;
+  Random random_;       // noise, misses and false balls, in the order of fill_frame
+  Random area_random_;  // ball area noise
   PacketDelayQueue queue_;
+  std::vector<Vec2> object_offsets_;          // [m] per camera (index as cameras_)
   std::vector<std::uint32_t> frame_numbers_;  // next frame number per camera (index as cameras_)
   std::optional<double> last_capture_;        // [s]
   double next_geometry_ = 0.0;                // [s] simulated time the next geometry packet is due

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/realism.h"
 #include "sim/vision.h"
 
 namespace susano::sim {
@@ -50,17 +51,17 @@ void run_vision(benchmark::State& state, Division division, int robots_per_team,
 }
 
 void BM_Vision_DivisionA_11v11_None(benchmark::State& state) {
-  run_vision(state, Division::kA, 11, realism_presets::none());
+  run_vision(state, Division::kA, 11, realism_presets::none().vision);
 }
 BENCHMARK(BM_Vision_DivisionA_11v11_None)->Unit(benchmark::kMicrosecond);
 
 void BM_Vision_DivisionA_11v11_Realistic(benchmark::State& state) {
-  run_vision(state, Division::kA, 11, realism_presets::realistic());
+  run_vision(state, Division::kA, 11, realism_presets::realistic().vision);
 }
 BENCHMARK(BM_Vision_DivisionA_11v11_Realistic)->Unit(benchmark::kMicrosecond);
 
 void BM_Vision_DivisionB_6v6_Realistic(benchmark::State& state) {
-  run_vision(state, Division::kB, 6, realism_presets::realistic());
+  run_vision(state, Division::kB, 6, realism_presets::realistic().vision);
 }
 BENCHMARK(BM_Vision_DivisionB_6v6_Realistic)->Unit(benchmark::kMicrosecond);
 

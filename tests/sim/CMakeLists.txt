@@ -16,7 +16,7 @@ susano_add_test(NAME sim_vision_tests
     camera_test.cpp
     packet_delay_queue_test.cpp
     random_test.cpp
-    vision_realism_test.cpp
+    realism_test.cpp
     vision_test.cpp
   LIBS susano_sim)
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "sim/realism.h"
 #include "sim/simulator.h"
 #include "sim/vision.h"
 #include "sim_test_util.h"
@@ -31,6 +32,15 @@ BallState ball_at(double x, double y, double z = 0.0) {
   b.position = {x, y};
   b.z = z;
   return b;
+}
+
+// ER-Force's Realistic vision without its systematic errors (object offset, hidden ball), for
+// the statistics of noise and misses.
+VisionRealism realistic_noise() {
+  VisionRealism realism = realism_presets::realistic().vision;
+  realism.object_position_offset = 0.0;
+  realism.invisible_ball = false;
+  return realism;
 }
 
 Vision make_vision(Division division, VisionRealism realism, std::uint64_t seed = 1,
@@ -71,7 +81,7 @@ bool has_robot(const SSL_DetectionFrame& frame, TeamColor team, std::uint32_t id
 }
 
 TEST(Vision, EveryCameraSendsAFramePerCaptureWithItsOwnFrameNumbers) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   for (int tick = 0; tick < 3; ++tick) {
     const auto frames = frames_of(vision, tick * kTick, ball_at(0.0, 0.0), {});
     ASSERT_EQ(frames.size(), 4u);
@@ -83,7 +93,7 @@ TEST(Vision, EveryCameraSendsAFramePerCaptureWithItsOwnFrameNumbers) {
 }
 
 TEST(Vision, ObjectsInAnOverlapAppearInEveryCameraThatCoversThem) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   const std::vector<RobotState> robots = {
       robot(TeamColor::kBlue, 1, 0.05, 1.0),     // x overlap, +y: cameras 2 and 3
       robot(TeamColor::kBlue, 2, 3.0, 2.0),      // only camera 3
@@ -107,7 +117,7 @@ TEST(Vision, ObjectsInAnOverlapAppearInEveryCameraThatCoversThem) {
 }
 
 TEST(Vision, DivisionBCamerasSplitTheFieldInHalves) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, -0.1, 0.0),
                                           robot(TeamColor::kBlue, 1, -2.0, 2.0),
                                           robot(TeamColor::kBlue, 2, 0.2, -2.0)};
@@ -127,7 +137,7 @@ TEST(Vision, ReportsMillimetresIdsColoursTimesAndHeights) {
   VisionOptions options;
   options.robot_specs[static_cast<int>(TeamColor::kYellow)].height = 0.14;
   options.time_epoch = 1000.0;
-  Vision vision = make_vision(Division::kB, realism_presets::none(), 1, options);
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision, 1, options);
   const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 3, 1.234, -0.5, 0.7),
                                           robot(TeamColor::kYellow, 7, 2.0, 1.5, -2.5)};
   const double t = 0.6;
@@ -178,7 +188,7 @@ TEST(Vision, ReportsMillimetresIdsColoursTimesAndHeights) {
 }
 
 TEST(Vision, NonePresetIsExact) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   Random positions(99);
   for (int tick = 0; tick < 200; ++tick) {
     const double x = -5.5 + 11.0 * positions.uniform();
@@ -286,8 +296,8 @@ void expect_noise(const std::vector<double>& v, double sigma, const char* what) 
 constexpr int kStatisticFrames = 20000;
 
 TEST(Vision, NoiseMatchesTheRealisticPreset) {
-  VisionRealism realism = realism_presets::realistic();
-  ASSERT_FALSE(set_realism_field(realism, "dribbler_ball_detections", 0.0).has_value());
+  VisionRealism realism = realistic_noise();
+  realism.dribbler_ball_detections = 0.0;
   const Samples s = sample(realism, kStatisticFrames, 3);
   ASSERT_EQ(s.frames, kStatisticFrames);
   expect_noise(s.ball_dx, 0.0014, "ball x");
@@ -299,8 +309,8 @@ TEST(Vision, NoiseMatchesTheRealisticPreset) {
 }
 
 TEST(Vision, MissedDetectionsMatchTheRealisticPreset) {
-  VisionRealism realism = realism_presets::realistic();
-  ASSERT_FALSE(set_realism_field(realism, "dribbler_ball_detections", 0.0).has_value());
+  VisionRealism realism = realistic_noise();
+  realism.dribbler_ball_detections = 0.0;
   const Samples s = sample(realism, kStatisticFrames, 4);
   const double ball_rate = static_cast<double>(s.frames_without_ball) / s.frames;
   const double robot_rate = static_cast<double>(s.robots_missing) / s.robot_slots;
@@ -309,9 +319,9 @@ TEST(Vision, MissedDetectionsMatchTheRealisticPreset) {
 }
 
 TEST(Vision, FalseBallsAppearAtDribblersAtTheirRate) {
-  VisionRealism realism = realism_presets::none();
+  VisionRealism realism = realism_presets::none().vision;
   constexpr double kRate = 5.0;  // [1/s] per robot, high so that the count is large
-  ASSERT_FALSE(set_realism_field(realism, "dribbler_ball_detections", kRate).has_value());
+  realism.dribbler_ball_detections = kRate;
   Vision vision = make_vision(Division::kB, realism, 5);
   const RobotState r = robot(TeamColor::kBlue, 0, 2.0, 1.0, std::numbers::pi / 2.0);
   const RobotSpecs specs;
@@ -344,7 +354,7 @@ TEST(Vision, DelayShiftsFramesByTheVisionDelayInLockStep) {
   Simulator sim(testing::division_b_config());
   testing::place_ball(sim, 1.0, 0.5, 1.0, 0.0);
   testing::place_robot(sim, {TeamColor::kBlue, 0}, -1.0, 0.0, 0.0);
-  const VisionRealism realism = realism_presets::realistic();
+  const VisionRealism realism = realism_presets::realistic().vision;
   Vision vision(default_cameras(sim.config().geometry, Division::kB), realism,
                 sim.config().geometry, sim.config().ball_model, 8);
   std::vector<SSL_WrapperPacket> packets;
@@ -376,8 +386,8 @@ TEST(Vision, DelayShiftsFramesByTheVisionDelayInLockStep) {
 
 TEST(Vision, DeliveredEveryStepAFrameArrivesExactlyAfterTheDelay) {
   Simulator sim(testing::division_b_config());
-  Vision vision(default_cameras(sim.config().geometry, Division::kB), realism_presets::none(),
-                sim.config().geometry, sim.config().ball_model, 8);
+  Vision vision(default_cameras(sim.config().geometry, Division::kB),
+                realism_presets::none().vision, sim.config().geometry, sim.config().ball_model, 8);
   std::vector<SSL_WrapperPacket> packets;
   for (int step = 0; step < 100; ++step) {
     const double now = sim.time();
@@ -394,7 +404,7 @@ TEST(Vision, DeliveredEveryStepAFrameArrivesExactlyAfterTheDelay) {
 }
 
 TEST(Vision, PacketsComeInCaptureOrderThenCameraOrder) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   for (int tick = 0; tick < 5; ++tick) vision.capture(tick * kTick, ball_at(0, 0), {});
   std::vector<SSL_WrapperPacket> packets;
   vision.deliver(10.0, packets);
@@ -409,7 +419,7 @@ TEST(Vision, PacketsComeInCaptureOrderThenCameraOrder) {
 }
 
 TEST(Vision, AnAirborneBallIsReportedWhereEachCameraSeesIt) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   const double x = 0.1, y = 1.5, z = 1.0;  // in the overlap: both cameras see it
   const auto frames = frames_of(vision, 0.0, ball_at(x, y, z), {});
   ASSERT_EQ(frames.size(), 2u);
@@ -435,7 +445,7 @@ TEST(Vision, AnAirborneBallIsReportedWhereEachCameraSeesIt) {
 }
 
 TEST(Vision, GeometryIsSentEverySecondWithFieldCalibrationAndModels) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   std::vector<double> sent_at;
   std::vector<SSL_WrapperPacket> packets;
   for (int tick = 0; tick * kTick < 3.5; ++tick) {
@@ -497,13 +507,14 @@ std::string run_scene(const VisionRealism& realism, std::uint64_t seed) {
 }
 
 TEST(Vision, SameSeedSameBytesDifferentSeedDifferentNoise) {
-  const VisionRealism realism = realism_presets::realistic();
+  const VisionRealism realism = realism_presets::realistic().vision;
   const std::string first = run_scene(realism, 17);
   EXPECT_FALSE(first.empty());
   EXPECT_EQ(first, run_scene(realism, 17));
   EXPECT_NE(first, run_scene(realism, 18));
   // Without noise the seed does not matter.
-  EXPECT_EQ(run_scene(realism_presets::none(), 1), run_scene(realism_presets::none(), 2));
+  EXPECT_EQ(run_scene(realism_presets::none().vision, 1),
+            run_scene(realism_presets::none().vision, 2));
 }
 
 TEST(Vision, RejectsBadConfigurationAndTimeGoingBack) {
@@ -528,7 +539,7 @@ TEST(Vision, RejectsBadConfigurationAndTimeGoingBack) {
 }
 
 TEST(Vision, ObjectsWithNonFinitePositionsAreNotReported) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, std::nan(""), 0.0)};
   const auto frames = frames_of(vision, 0.0, ball_at(std::nan(""), 0.0), robots);
   for (const auto& f : frames) {
