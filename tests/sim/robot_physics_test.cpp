@@ -1,4 +1,5 @@
-// Robots: the onboard controller's limits, collisions, the command timeout, wheel kinematics.
+// Robots: the onboard controller's limits, collisions, the command timeout, wheel kinematics, and
+// the drive's realism (first-order response of the wheels, jerk limit).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -199,6 +200,129 @@ TEST(RobotPresence, TeleportRemovesAndRestoresRobots) {
   ASSERT_FALSE(sim.teleport_robot(remove).has_value());
   EXPECT_TRUE(sim.robots().empty());
   EXPECT_TRUE(sim.command(TeamColor::kBlue, local_command(0, 1.0, 0.0, 0.0)).has_value());
+}
+
+// ---- The drive's realism --------------------------------------------------------------------
+
+RobotRealism drive_response() {
+  RobotRealism realism;
+  realism.drive_response = true;
+  return realism;
+}
+
+RobotRealism jerk_limited() {
+  RobotRealism realism;
+  realism.jerk_limit = true;
+  return realism;
+}
+
+TEST(RobotDriveRealism, WheelsFollowTheSetpointWithTheTimeConstant) {
+  // Acceleration limits far above the step, so that the setpoint jumps at once and only the
+  // wheels' lag shapes the response: v(t) = 1 - exp(-t / tau) at the step times.
+  SimConfig config = division_b_config();
+  constexpr double kTau = 0.05;  // [s]
+  constexpr double kHigh = 1000.0;
+  for (RobotSpecs& specs : config.robot_specs) {
+    specs.drive_time_constant = kTau;
+    specs.limits.acc_speedup_absolute_max = kHigh;
+    specs.limits.acc_brake_absolute_max = kHigh;
+  }
+  Simulator sim(config, drive_response());
+  move_ball_away(sim);
+  place_robot(sim, kBlue0, -2.0, 0.0, 0.0);
+  const double dt = config.dt;
+  const double k = lag_fraction(kTau, dt);
+  double expected = 0.0;
+  double worst = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    ASSERT_FALSE(sim.command(TeamColor::kBlue, local_command(0, 1.0, 0.0, 0.0)).has_value());
+    sim.step();
+    expected += k * (1.0 - expected);
+    worst = std::max(worst, std::abs(sim.robot(kBlue0)->velocity.x() - expected));
+  }
+  EXPECT_LT(worst, 1e-4);
+  // One time constant after the step: 1 - 1/e.
+  EXPECT_NEAR(1.0 - std::pow(1.0 - k, kTau / dt), 1.0 - std::exp(-1.0), 1e-9);
+  EXPECT_NEAR(sim.robot(kBlue0)->velocity.x(), 1.0, 0.01);
+}
+
+TEST(RobotDriveRealism, TheLagSlowsTheResponseAtTheDefaultTimeConstant) {
+  // With the default limits (3 m/s^2) the wheels trail the ramping setpoint; at the ramp's end
+  // the ideal robot is there, the lagging one about a tau of acceleration short.
+  Simulator ideal(division_b_config());
+  Simulator lagging(division_b_config(), drive_response());
+  for (Simulator* sim : {&ideal, &lagging}) {
+    move_ball_away(*sim);
+    place_robot(*sim, kBlue0, -2.0, 0.0, 0.0);
+    drive_for(*sim, TeamColor::kBlue, local_command(0, 1.5, 0.0, 0.0), 0.5);
+  }
+  // The setpoint steps once per physics step, so the lag behind its ramp is a tau less half a
+  // step's worth: a (tau - dt / 2).
+  const RobotSpecs specs;
+  const double shortfall = specs.limits.acc_speedup_absolute_max *
+                           (specs.drive_time_constant - ideal.config().dt / 2.0);  // [m/s]
+  EXPECT_NEAR(ideal.robot(kBlue0)->velocity.x(), 1.5, 1e-3);
+  EXPECT_NEAR(lagging.robot(kBlue0)->velocity.x(), 1.5 - shortfall, 0.25 * shortfall);
+}
+
+TEST(RobotDriveRealism, JerkLimitRampsTheAcceleration) {
+  Simulator sim(division_b_config(), jerk_limited());
+  move_ball_away(sim);
+  place_robot(sim, kBlue0, -2.0, 0.0, 0.0);
+  const RobotLimits& limits = sim.config().specs(TeamColor::kBlue).limits;
+  const double j = limits.jerk_absolute_max;
+  const double dt = sim.config().dt;
+  double previous_v = 0.0, previous_a = 0.0;
+  double worst_jerk = 0.0, top = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_FALSE(sim.command(TeamColor::kBlue, local_command(0, 2.0, 0.0, 0.0)).has_value());
+    sim.step();
+    const double v = sim.robot(kBlue0)->velocity.x();
+    const double a = (v - previous_v) / dt;
+    worst_jerk = std::max(worst_jerk, std::abs(a - previous_a) / dt);
+    top = std::max(top, v);
+    if (i == 19) {
+      // After 0.1 s the acceleration has grown to j t = 2 m/s^2 and the speed to j t^2 / 2.
+      EXPECT_NEAR(v, 0.5 * j * 0.1 * 0.1, 0.02);
+    }
+    previous_v = v;
+    previous_a = a;
+  }
+  EXPECT_LT(worst_jerk, 1.05 * j);
+  EXPECT_LT(top, 2.0 + 0.01);  // lands on the target, no overshoot
+  EXPECT_NEAR(previous_v, 2.0, 1e-3);
+}
+
+TEST(RobotDriveRealism, JerkLimitAlsoRampsTheTurn) {
+  Simulator sim(division_b_config(), jerk_limited());
+  move_ball_away(sim);
+  place_robot(sim, kBlue0, -2.0, 0.0, 0.0);
+  const double j = sim.config().specs(TeamColor::kBlue).limits.jerk_angular_max;
+  drive_for(sim, TeamColor::kBlue, local_command(0, 0.0, 0.0, 5.0), 0.02);
+  // 0.02 s of jerk: alpha = j t = 20 rad/s^2, omega = j t^2 / 2 = 0.2 rad/s.
+  EXPECT_NEAR(sim.robot(kBlue0)->angular_velocity, 0.5 * j * 0.02 * 0.02, 0.06);
+  drive_for(sim, TeamColor::kBlue, local_command(0, 0.0, 0.0, 5.0), 1.0);
+  EXPECT_NEAR(sim.robot(kBlue0)->angular_velocity, 5.0, 1e-3);
+}
+
+TEST(RobotDriveRealism, ATeleportRestartsTheSetpointFromTheNewVelocity) {
+  RobotRealism realism = drive_response();
+  realism.jerk_limit = true;
+  Simulator sim(division_b_config(), realism);
+  move_ball_away(sim);
+  place_robot(sim, kBlue0, -2.0, 0.0, 0.0);
+  drive_for(sim, TeamColor::kBlue, local_command(0, 0.0, 0.0, 0.0), 0.1);
+  RobotTeleport moving;
+  moving.id = kBlue0;
+  moving.v_x = 1.0;
+  ASSERT_FALSE(sim.teleport_robot(moving).has_value());
+  double slowest = 1.0;
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_FALSE(sim.command(TeamColor::kBlue, local_command(0, 1.0, 0.0, 0.0)).has_value());
+    sim.step();
+    slowest = std::min(slowest, sim.robot(kBlue0)->velocity.x());
+  }
+  EXPECT_GT(slowest, 1.0 - 1e-3);  // no dip back towards the old setpoint (0)
 }
 
 }  // namespace
