@@ -30,5 +30,9 @@ susano_add_test(NAME sim_referee_tests
 # The referee tests in referee/ share this folder's simulator helpers (sim_test_util.h).
 target_include_directories(sim_referee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# Tests of the match loop: determinism, observations, trace and SSL log recordings.
-susano_add_test(NAME sim_match_tests SOURCES match_test.cpp LIBS susano_sim susano_scenarios)
+# Tests of the match loop: determinism, observations, trace and SSL log recordings, the radio.
+susano_add_test(NAME sim_match_tests
+  SOURCES
+    match_test.cpp
+    radio_link_test.cpp
+  LIBS susano_sim susano_scenarios)

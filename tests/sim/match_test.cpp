@@ -1,13 +1,16 @@
-// The match loop: determinism of a whole match, what controllers see, and the recordings (trace
-// and SSL log file) read back.
+// The match loop: determinism of a whole match, what controllers see, the recordings (trace and
+// SSL log file) read back, and the radio's delay and losses measured from the trace.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include <unistd.h>
 #include <string>
+#include <utility>
 
 #include "common/ssl_log.h"
 #include "common/trace.h"
@@ -175,6 +178,159 @@ TEST(Match, BadConfigurationIsRejected) {
   config = short_match(1.0, 1);
   config.duration = -1.0;
   EXPECT_THROW(Match(config, blue, yellow), std::invalid_argument);
+}
+
+// Sends every robot of its team a command each tick: standing still until `start` [s], then
+// robot 0 (the keeper, on its goal line, nothing in its way) drives slowly along +y. Counts what
+// it sent and the reports it got back, and says when it gave the first go.
+class StepController : public Controller {
+ public:
+  explicit StepController(double start) : start_(start) {}
+  std::string name() const override { return "step"; }
+  void tick(const Observation& observation, TeamCommand& command) override {
+    reports += static_cast<int>(observation.feedback.size());
+    for (const RobotFeedback& report : observation.feedback) EXPECT_LT(report.id, 6u);
+    for (std::uint32_t id = 0; id < 6; ++id) {
+      RobotCommand c;
+      c.id = id;
+      const bool go = id == 0 && observation.time >= start_ - 1e-9;
+      if (go && !started_at) started_at = observation.time;
+      c.move = GlobalVelocity{0.0, go ? kSpeed : 0.0, 0.0};
+      command.robots.push_back(c);
+      ++sent;
+    }
+  }
+  static constexpr double kSpeed = 0.2;  // [m/s]
+  int sent = 0;
+  int reports = 0;
+  std::optional<double> started_at;  // [s] the tick of the first go
+
+ private:
+  double start_;
+};
+
+// Plays a few seconds with StepControllers and writes the trace; returns it with the summary.
+std::pair<Trace, MatchSummary> traced_match(const Realism& realism, double seconds,
+                                            std::uint64_t seed, StepController& blue,
+                                            StepController& yellow) {
+  const std::string path = temp_path("radio_" + std::to_string(seed) + ".jsonl");
+  MatchConfig config = short_match(seconds, seed);
+  config.realism = realism;
+  MatchSummary summary;
+  {
+    Match match(config, blue, yellow);
+    TraceRecorder recorder(path, match.geometry());
+    match.add_observer(recorder);
+    summary = match.run();
+  }
+  Trace trace = read_trace(path);
+  std::filesystem::remove(path);
+  return {std::move(trace), summary};
+}
+
+// When [s] blue robot 0 started to move, from the first trace line at which it moves: it
+// speeds up at the constant speed-up limit `acceleration` [m/s^2], so it started v / a earlier.
+double motion_start(const Trace& trace, double acceleration) {
+  for (const TraceFrame& frame : trace.frames) {
+    for (const TraceRobot& r : frame.robots) {
+      const double speed = std::hypot(r.vx, r.vy);
+      if (r.team == TeamColor::kBlue && r.id == 0 && speed > 1e-6) {
+        return frame.t - speed / acceleration;
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(MatchRadio, CommandDelayIsMeasuredFromTheTrace) {
+  constexpr double kStart = 0.5;    // [s] when robot 0 is told to go
+  constexpr double kDelay = 0.033;  // [s] between two physics steps
+  constexpr double kStep = 0.005;   // [s] physics step
+  const double acceleration = RobotSpecs{}.limits.acc_speedup_absolute_max;
+  StepController blue0(kStart), yellow0(kStart), blue1(kStart), yellow1(kStart);
+  const Realism prompt = realism_presets::none();
+  Realism late = prompt;
+  late.radio.command_delay = kDelay;
+  const double on_time =
+      motion_start(traced_match(prompt, 1.0, 1, blue0, yellow0).first, acceleration);
+  const double delayed =
+      motion_start(traced_match(late, 1.0, 1, blue1, yellow1).first, acceleration);
+  ASSERT_TRUE(blue0.started_at.has_value());
+  // Without delay the robot starts with the command.
+  EXPECT_NEAR(on_time, *blue0.started_at, 1e-6);
+  // With it, the delay later, rounded up to the next physics step.
+  EXPECT_GE(delayed - on_time, kDelay - 1e-6);
+  EXPECT_LE(delayed - on_time, kDelay + kStep + 1e-6);
+}
+
+TEST(MatchRadio, CommandLossIsMeasuredFromTheTrace) {
+  constexpr double kLoss = 0.2;
+  StepController blue(1.0), yellow(1.0);
+  Realism lossy = realism_presets::none();
+  lossy.radio.command_loss = kLoss;
+  const auto [trace, summary] = traced_match(lossy, 10.0, 5, blue, yellow);
+  int lost = 0;
+  for (const TraceFrame& frame : trace.frames) {
+    for (const TraceEvent& e : frame.events) {
+      if (e.type != "command_lost") continue;
+      ++lost;
+      EXPECT_TRUE(e.team.has_value());
+      ASSERT_TRUE(e.id.has_value());
+      EXPECT_LT(*e.id, 6u);
+    }
+  }
+  const int sent = blue.sent + yellow.sent;
+  ASSERT_GT(sent, 7000);
+  EXPECT_NEAR(static_cast<double>(lost) / sent, kLoss, 0.1 * kLoss);
+  EXPECT_EQ(lost, summary.commands_lost);
+  // A lost command leaves the robot on its previous one: robot 0 still drives its path.
+  const TraceFrame& last = trace.frames.back();
+  for (const TraceRobot& r : last.robots) {
+    if (r.team == TeamColor::kBlue && r.id == 0) {
+      EXPECT_NEAR(r.vy, StepController::kSpeed, 1e-3);
+    }
+  }
+}
+
+TEST(MatchRadio, RobotsReportBackAndReportsGetLost) {
+  StepController blue0(1.0), yellow0(1.0), blue1(1.0), yellow1(1.0);
+  traced_match(realism_presets::none(), 3.0, 2, blue0, yellow0);
+  // Every command reaches its robot, which reports back by the next tick (the last tick's
+  // reports are not read).
+  EXPECT_EQ(blue0.reports, blue0.sent - 6);
+  Realism lossy = realism_presets::none();
+  lossy.radio.response_loss = 0.5;
+  const auto [trace, summary] = traced_match(lossy, 3.0, 2, blue1, yellow1);
+  const double kept =
+      static_cast<double>(blue1.reports + yellow1.reports) / (blue1.sent + yellow1.sent - 12);
+  EXPECT_NEAR(kept, 0.5, 0.05);
+  // The summary also counts the last tick's reports, which no controller read.
+  const int unread_lost = blue1.sent + yellow1.sent - 12 - blue1.reports - yellow1.reports;
+  EXPECT_GE(summary.responses_lost, unread_lost);
+  EXPECT_LE(summary.responses_lost, unread_lost + 12);
+  EXPECT_FALSE(trace.frames.empty());
+}
+
+TEST(MatchRealism, EveryPresetPlaysAChaserMatch) {
+  for (const char* preset : {"none", "realistic", "rc2021"}) {
+    const MatchSummary s = play(short_match(10.0, 3, preset));
+    EXPECT_NEAR(s.sim_seconds, 10.0, 0.02) << preset;
+    EXPECT_GT(s.touches, 0) << preset;
+  }
+}
+
+TEST(MatchRealism, TheCamerasOverlapAsTheRealismSays) {
+  RecordingController blue, yellow;
+  MatchConfig config = short_match(0.1, 1);
+  config.realism.vision.camera_overlap = 1.0;
+  Match match(config, blue, yellow);
+  // Division B: two cameras split at x = 0; each reaches 1 m past it.
+  ASSERT_EQ(match.vision().cameras().size(), 2u);
+  EXPECT_NEAR(match.vision().cameras()[0].region.x_max, 1.0, 1e-9);
+  EXPECT_NEAR(match.vision().cameras()[1].region.x_min, -1.0, 1e-9);
+  MatchConfig ideal = short_match(0.1, 1);
+  Match none(ideal, blue, yellow);
+  EXPECT_NEAR(none.vision().cameras()[0].region.x_max, 0.15, 1e-9);
 }
 
 }  // namespace
