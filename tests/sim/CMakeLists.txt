@@ -13,6 +13,7 @@ susano_add_test(NAME sim_physics_tests
 # Tests of the simulated vision: cameras, realism, random numbers, the delay queue, frames.
 susano_add_test(NAME sim_vision_tests
   SOURCES
+    ball_visibility_test.cpp
     camera_test.cpp
     packet_delay_queue_test.cpp
     random_test.cpp

@@ -548,5 +548,122 @@ TEST(Vision, ObjectsWithNonFinitePositionsAreNotReported) {
   }
 }
 
+// ---- ER-Force's vision fields beyond noise and misses ---------------------------------------
+
+// One camera 4 m above the field's centre that reports the whole carpet.
+Camera overhead_camera(const FieldGeometry& field) {
+  Camera camera = default_cameras(field, Division::kB)[0];
+  camera.position = {0.0, 0.0, 4.0};
+  camera.region = {-field.carpet_half_length(), field.carpet_half_length(),
+                   -field.carpet_half_width(), field.carpet_half_width()};
+  camera.principal_point = {camera.image_width / 2.0, camera.image_height / 2.0};
+  return camera;
+}
+
+// The balls one overhead camera reports of a ball at (x, y) with one robot at (3, 0), its back
+// towards +x.
+std::vector<SSL_DetectionBall> balls_seen(const VisionRealism& realism, double x, double y) {
+  const FieldGeometry field = FieldGeometry::division_b();
+  Vision vision({overhead_camera(field)}, realism, field, ball_presets::erforce_field(), 1);
+  const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, 3.0, 0.0, std::numbers::pi)};
+  const auto frames = frames_of(vision, 0.0, ball_at(x, y), robots);
+  EXPECT_EQ(frames.size(), 1u);
+  return {frames[0].balls().begin(), frames[0].balls().end()};
+}
+
+TEST(VisionRealism, ABallHiddenBehindARobotIsNotReportedOneBesideItIs) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.invisible_ball = true;
+  const double behind = 3.0 + RobotSpecs{}.radius + kBallRadius + 0.002;
+  // On the line from the camera through the robot: hidden.
+  EXPECT_TRUE(balls_seen(realism, behind, 0.0).empty());
+  // Beside the robot: reported where it is.
+  const auto beside = balls_seen(realism, behind, 0.25);
+  ASSERT_EQ(beside.size(), 1u);
+  EXPECT_NEAR(beside[0].x() / 1000.0, behind, 1e-6);
+  EXPECT_NEAR(beside[0].y() / 1000.0, 0.25, 1e-6);
+  // Without the invisible ball every ball is reported.
+  EXPECT_EQ(balls_seen(realism_presets::none().vision, behind, 0.0).size(), 1u);
+  // With a threshold of 0 even a hidden ball is.
+  realism.ball_visibility_threshold = 0.0;
+  EXPECT_EQ(balls_seen(realism, behind, 0.0).size(), 1u);
+}
+
+TEST(VisionRealism, APartlyHiddenBallIsReportedSmallerAtItsVisiblePart) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.invisible_ball = true;
+  realism.ball_visibility_threshold = 0.1;
+  const double side = RobotSpecs{}.radius;
+  const auto partly = balls_seen(realism, 3.04, side);
+  const auto whole = balls_seen(realism_presets::none().vision, 3.04, side);
+  ASSERT_EQ(partly.size(), 1u);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_LT(partly[0].area(), 0.8 * whole[0].area());
+  EXPECT_GT(partly[0].y(), whole[0].y());  // towards the visible side
+}
+
+TEST(VisionRealism, BallAreaNoiseHasItsStandardDeviation) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.ball_area_noise = 6.5;
+  const FieldGeometry field = FieldGeometry::division_b();
+  Vision vision({overhead_camera(field)}, realism, field, ball_presets::erforce_field(), 3);
+  std::vector<double> areas;
+  std::vector<SSL_WrapperPacket> packets;
+  for (int tick = 0; tick < kStatisticFrames; ++tick) {
+    vision.capture(tick * kTick, ball_at(1.0, 0.5), {});
+    packets.clear();
+    vision.deliver(tick * kTick + 1.0, packets);
+    for (const auto& p : packets) {
+      if (p.has_detection()) areas.push_back(p.detection().balls(0).area());
+    }
+  }
+  const double exact = balls_seen(realism_presets::none().vision, 1.0, 0.5)[0].area();
+  // Areas are whole pixels: rounding adds 1/12 pixel^2 of variance.
+  expect_noise(
+      [&] {
+        std::vector<double> d;
+        for (double a : areas) d.push_back(a - exact);
+        return d;
+      }(),
+      std::sqrt(6.5 * 6.5 + 1.0 / 12.0), "ball area");
+}
+
+TEST(VisionRealism, ObjectsAreShiftedFromTheCentreTowardsTheirCamera) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.object_position_offset = 0.02;
+  Vision vision = make_vision(Division::kB, realism);
+  const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, 2.0, -1.0)};
+  const auto frames = frames_of(vision, 0.0, ball_at(2.5, 1.0), robots);
+  // Division B: camera 1 hangs above the +x half, on the x axis: its reports move by +0.02 in x.
+  const SSL_DetectionFrame& f = frame_of_camera(frames, 1);
+  ASSERT_EQ(f.balls_size(), 1);
+  EXPECT_NEAR(f.balls(0).x() / 1000.0, 2.52, 1e-6);
+  EXPECT_NEAR(f.balls(0).y() / 1000.0, 1.0, 1e-6);
+  ASSERT_EQ(f.robots_blue_size(), 1);
+  EXPECT_NEAR(f.robots_blue(0).x() / 1000.0, 2.02, 1e-6);
+  EXPECT_NEAR(f.robots_blue(0).y() / 1000.0, -1.0, 1e-6);
+}
+
+TEST(VisionRealism, CameraPositionsAreReportedOffByTheError) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.camera_position_error = 0.25;
+  Vision vision = make_vision(Division::kB, realism, 5);
+  const Vision exact = make_vision(Division::kB, realism_presets::none().vision, 5);
+  ASSERT_EQ(vision.geometry().calib_size(), 2);
+  std::vector<Eigen::Vector3d> errors;
+  for (int i = 0; i < 2; ++i) {
+    const SSL_GeometryCameraCalibration& c = vision.geometry().calib(i);
+    const SSL_GeometryCameraCalibration& e = exact.geometry().calib(i);
+    errors.emplace_back(c.derived_camera_world_tx() - e.derived_camera_world_tx(),
+                        c.derived_camera_world_ty() - e.derived_camera_world_ty(),
+                        c.derived_camera_world_tz() - e.derived_camera_world_tz());
+    EXPECT_NEAR(errors.back().norm(), 250.0, 0.01) << "camera " << i;  // [mm]
+  }
+  EXPECT_GT((errors[0] - errors[1]).norm(), 1.0);  // a direction of its own per camera
+  // Detections are not affected.
+  const auto noisy = frames_of(vision, 0.0, ball_at(2.5, 1.0), {});
+  EXPECT_NEAR(frame_of_camera(noisy, 1).balls(0).x() / 1000.0, 2.5, 1e-6);
+}
+
 }  // namespace
 }  // namespace susano::sim
