@@ -111,6 +111,18 @@ TEST(MatchCommand, AcceptsRealismOverridesAndTeamBallPlacement) {
   EXPECT_TRUE(summary->contains("trace_hash"));
 }
 
+TEST(MatchCommand, SetsErForceFieldsByProtocolNameAndFlagsByWord) {
+  const auto base = run_match_json({"--realism", "rc2021"});
+  const auto set = run_match_json({"--realism", "rc2021", "--realism-set", "stddev_ball_p=0.002",
+                                   "--realism-set", "enable_invisible_ball=false", "--realism-set",
+                                   "simulate_dribbling=true", "--realism-set", "command_delay=0.01",
+                                   "--realism-set", "kick_direction_noise=0.05"});
+  ASSERT_TRUE(base);
+  ASSERT_TRUE(set);
+  // The fields change the match.
+  EXPECT_NE((*base)["trace_hash"], (*set)["trace_hash"]);
+}
+
 TEST(MatchCommand, TextSummaryWithoutJson) {
   const ProcessResult r = run_match({});
   EXPECT_EQ(r.exit_code, kExitOk) << r.describe();
@@ -242,6 +254,10 @@ const MatchErrorCase kMatchErrors[] = {
      {"--realism-set", "ball_noise=nan"},
      kExitUsage,
      {"--realism-set", "ball_noise", "nan"}},
+    {"RealismFlagNotAWord",
+     {"--realism-set", "enable_invisible_ball=maybe"},
+     kExitUsage,
+     {"--realism-set", "enable_invisible_ball", "maybe"}},
     {"RealismOverrideWithoutValue",
      {"--realism-set", "ball_noise"},
      kExitUsage,
