@@ -8,15 +8,23 @@ namespace susano::sim {
 namespace {
 // Below this speed [m/s] the robot has no direction of motion to brake along.
 constexpr double kStandstillSpeed = 1e-6;
+// An acceleration whose square is below this fraction of the smaller limit's square is allowed
+// without computing the ellipse; the margin keeps rounding from ever deciding otherwise.
+constexpr double kInsideMargin = 1.0 - 1e-9;
 }  // namespace
 
 Vec2 limited_linear_acceleration(const Vec2& velocity, const Vec2& target,
                                  const RobotLimits& limits, double dt) {
   Vec2 goal = target;
-  const double goal_speed = goal.norm();
-  if (goal_speed > limits.vel_absolute_max) goal *= limits.vel_absolute_max / goal_speed;
+  if (goal.squaredNorm() > limits.vel_absolute_max * limits.vel_absolute_max) {
+    goal *= limits.vel_absolute_max / goal.norm();
+  }
 
   const Vec2 wanted = (goal - velocity) / dt;
+  // Well inside the smaller limit the wanted acceleration is allowed whatever the direction:
+  // the answer below would be `wanted` too, found without its square roots.
+  const double inner = std::min(limits.acc_speedup_absolute_max, limits.acc_brake_absolute_max);
+  if (wanted.squaredNorm() < kInsideMargin * inner * inner) return wanted;
   const double speed = velocity.norm();
   if (speed < kStandstillSpeed) {
     const double norm = wanted.norm();

@@ -133,7 +133,11 @@ void Robot::drive_setpoint(const Vec2& target, double target_omega, double dt, V
   setpoint_velocity_ += setpoint_acceleration_ * dt;
   setpoint_omega_ += setpoint_alpha_ * dt;
   // ... and the wheels follow it with their lag, never pushing harder than the limits allow.
-  const double lag = drive_response_ ? lag_fraction(specs_.drive_time_constant, dt) : 1.0;
+  if (dt != lag_dt_) {
+    lag_dt_ = dt;
+    lag_ = drive_response_ ? lag_fraction(specs_.drive_time_constant, dt) : 1.0;
+  }
+  const double lag = lag_;
   const Vec2 wheels = v + lag * (setpoint_velocity_ - v);
   const double wheels_omega = omega + lag * (setpoint_omega_ - omega);
   acc = limited_linear_acceleration(v, wheels, limits, dt);

@@ -107,6 +107,8 @@ class Robot {
   bool setpoint_drive_ = false;  // follow a setpoint at all (else the ideal controller)
   bool jerk_limit_ = false;
   bool drive_response_ = false;  // the wheels lag behind the setpoint (specs.drive_time_constant)
+  double lag_dt_ = 0.0;          // [s] the step lag_ was worked out for
+  double lag_ = 1.0;             // part [0-1] of the setpoint error the wheels remove per step
   bool setpoint_valid_ = false;
   Vec2 setpoint_velocity_ = Vec2::Zero();      // [m/s] field frame
   Vec2 setpoint_acceleration_ = Vec2::Zero();  // [m/s^2] of the last step

@@ -1,5 +1,6 @@
 // Microseconds per physics step: one rolling ball; 6 v 6 in Division B; 11 v 11 in Division A
-// with moving, colliding robots; and the same 11 v 11 bodies in a bare Box2D world with no game
+// with moving, colliding robots, with ideal and with realistic robots (kicker noise, dribbler
+// envelope, drive response); and the same 11 v 11 bodies in a bare Box2D world with no game
 // logic, so that the cost of Susano's model over Box2D shows as a ratio.
 #include <benchmark/benchmark.h>
 
@@ -12,6 +13,7 @@
 
 #include "common/geometry.h"
 #include "sim/field_bodies.h"
+#include "sim/realism.h"
 #include "sim/robot_body.h"
 #include "sim/simulator.h"
 #include "sim/units.h"
@@ -70,8 +72,9 @@ void send_scripted_commands(Simulator& sim, int robots_per_team) {
   }
 }
 
-void run_match_scene(benchmark::State& state, Division division, int robots_per_team) {
-  Simulator sim(SimConfig::for_division(division));
+void run_match_scene(benchmark::State& state, Division division, int robots_per_team,
+                     const RobotRealism& realism = {}) {
+  Simulator sim(SimConfig::for_division(division), realism);
   setup_match_scene(sim, robots_per_team);
   int step = 0;
   for (auto _ : state) {
@@ -113,6 +116,16 @@ void BM_DivisionA_11v11(benchmark::State& state) {
   run_match_scene(state, Division::kA, 11);
 }
 BENCHMARK(BM_DivisionA_11v11)->Unit(benchmark::kMicrosecond);
+
+void BM_DivisionB_6v6_Realistic(benchmark::State& state) {
+  run_match_scene(state, Division::kB, 6, realism_presets::realistic().robot);
+}
+BENCHMARK(BM_DivisionB_6v6_Realistic)->Unit(benchmark::kMicrosecond);
+
+void BM_DivisionA_11v11_Realistic(benchmark::State& state) {
+  run_match_scene(state, Division::kA, 11, realism_presets::realistic().robot);
+}
+BENCHMARK(BM_DivisionA_11v11_Realistic)->Unit(benchmark::kMicrosecond);
 
 // The same bodies and fixtures as BM_DivisionA_11v11, in a plain b2World: no contact listener,
 // no onboard controller (velocities are set directly), no ball model, kicker or dribbler.
