@@ -12,8 +12,8 @@ namespace susano::sim {
 
 namespace {
 
-/// The grip [N] in the robot's frame (forward: out of the front, left) for a required force
-/// (`forward`, `left`) [N] on a ball of mass `mass` [kg].
+/// The force [N] the dribbler exerts on the ball, in the robot's frame (forward: out of the
+/// front; left).
 struct Grip {
   double forward = 0.0;
   double left = 0.0;
