@@ -294,6 +294,11 @@ TraceEvent read_event(const Json& v, const std::string& path) {
   if (const Json* id = find(v, "id")) e.id = read_robot_id(*id, join(path, "id"));
   if (const Json* speed = find(v, "speed")) e.speed = read_number(*speed, join(path, "speed"));
   if (const Json* detail = find(v, "detail")) e.detail = read_string(*detail, join(path, "detail"));
+  if (const Json* d = find(v, "direction")) e.direction = read_number(*d, join(path, "direction"));
+  if (const Json* c = find(v, "commanded_speed")) {
+    e.commanded_speed = read_number(*c, join(path, "commanded_speed"));
+  }
+  if (const Json* a = find(v, "angle")) e.angle = read_number(*a, join(path, "angle"));
   return e;
 }
 
@@ -469,6 +474,9 @@ void append_json_line(const TraceFrame& frame, const FieldGeometry* field_on_fir
     if (e.id) w.member("id", *e.id);
     if (e.speed) number(w, "speed", *e.speed, path);
     if (!e.detail.empty()) w.member("detail", e.detail);
+    if (e.direction) number(w, "direction", *e.direction, path);
+    if (e.commanded_speed) number(w, "commanded_speed", *e.commanded_speed, path);
+    if (e.angle) number(w, "angle", *e.angle, path);
     w.end_object();
   }
   w.end_array();

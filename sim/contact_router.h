@@ -11,6 +11,7 @@
 #include <box2d/b2_world_callbacks.h>
 
 #include "common/geometry.h"
+#include "sim/dribbler.h"
 #include "sim/sim_config.h"
 
 namespace susano::sim {
@@ -30,9 +31,11 @@ struct RobotContactBegin {
 class ContactRouter : public b2ContactListener {
  public:
   /// `goal_height` and `wall_height` [m]: a ball in the air higher than them passes over the
-  /// goals and the field walls.
-  ContactRouter(const ContactParams& params, const Ball& ball, const std::vector<Robot>& robots,
-                double goal_height, double wall_height);
+  /// goals and the field walls. `ball_radius` [m] and the dribbler model decide how a ball
+  /// bounces off a turning dribbler.
+  ContactRouter(const ContactParams& params, const Ball& ball, double ball_radius,
+                const std::vector<Robot>& robots, double goal_height, double wall_height,
+                DribblerModel dribbler);
 
   void BeginContact(b2Contact* contact) override;
   void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override;
@@ -53,9 +56,11 @@ class ContactRouter : public b2ContactListener {
  private:
   const ContactParams& params_;
   const Ball& ball_;
+  double ball_radius_;
   const std::vector<Robot>& robots_;
   double goal_height_;
   double wall_height_;
+  DribblerModel dribbler_;
   std::vector<RobotContactBegin> robot_contacts_;
   std::vector<char> ball_touched_;         // by robot index (char: std::vector<bool> is no array)
   std::vector<Vec2> ball_touch_position_;  // [m] by robot index

@@ -15,10 +15,11 @@ susano_add_test(NAME sim_physics_tests
 # Tests of the simulated vision: cameras, realism, random numbers, the delay queue, frames.
 susano_add_test(NAME sim_vision_tests
   SOURCES
+    ball_visibility_test.cpp
     camera_test.cpp
     packet_delay_queue_test.cpp
     random_test.cpp
-    vision_realism_test.cpp
+    realism_test.cpp
     vision_test.cpp
   LIBS susano_sim)
 
@@ -44,6 +45,7 @@ target_include_directories(sim_referee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 susano_add_test(NAME sim_match_tests
   SOURCES
     match_test.cpp
+    radio_link_test.cpp
     robot_placement_test.cpp
     whole_match_test.cpp
   LIBS susano_sim susano_scenarios)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "sim/realism.h"
 #include "sim/simulator.h"
 #include "sim/vision.h"
 #include "sim_test_util.h"
@@ -31,6 +32,15 @@ BallState ball_at(double x, double y, double z = 0.0) {
   b.position = {x, y};
   b.z = z;
   return b;
+}
+
+// ER-Force's Realistic vision without its systematic errors (object offset, hidden ball), for
+// the statistics of noise and misses.
+VisionRealism realistic_noise() {
+  VisionRealism realism = realism_presets::realistic().vision;
+  realism.object_position_offset = 0.0;
+  realism.invisible_ball = false;
+  return realism;
 }
 
 Vision make_vision(Division division, VisionRealism realism, std::uint64_t seed = 1,
@@ -71,7 +81,7 @@ bool has_robot(const SSL_DetectionFrame& frame, TeamColor team, std::uint32_t id
 }
 
 TEST(Vision, EveryCameraSendsAFramePerCaptureWithItsOwnFrameNumbers) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   for (int tick = 0; tick < 3; ++tick) {
     const auto frames = frames_of(vision, tick * kTick, ball_at(0.0, 0.0), {});
     ASSERT_EQ(frames.size(), 4u);
@@ -83,7 +93,7 @@ TEST(Vision, EveryCameraSendsAFramePerCaptureWithItsOwnFrameNumbers) {
 }
 
 TEST(Vision, ObjectsInAnOverlapAppearInEveryCameraThatCoversThem) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   const std::vector<RobotState> robots = {
       robot(TeamColor::kBlue, 1, 0.05, 1.0),     // x overlap, +y: cameras 2 and 3
       robot(TeamColor::kBlue, 2, 3.0, 2.0),      // only camera 3
@@ -107,7 +117,7 @@ TEST(Vision, ObjectsInAnOverlapAppearInEveryCameraThatCoversThem) {
 }
 
 TEST(Vision, DivisionBCamerasSplitTheFieldInHalves) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, -0.1, 0.0),
                                           robot(TeamColor::kBlue, 1, -2.0, 2.0),
                                           robot(TeamColor::kBlue, 2, 0.2, -2.0)};
@@ -127,7 +137,7 @@ TEST(Vision, ReportsMillimetresIdsColoursTimesAndHeights) {
   VisionOptions options;
   options.robot_specs[static_cast<int>(TeamColor::kYellow)].height = 0.14;
   options.time_epoch = 1000.0;
-  Vision vision = make_vision(Division::kB, realism_presets::none(), 1, options);
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision, 1, options);
   const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 3, 1.234, -0.5, 0.7),
                                           robot(TeamColor::kYellow, 7, 2.0, 1.5, -2.5)};
   const double t = 0.6;
@@ -178,7 +188,7 @@ TEST(Vision, ReportsMillimetresIdsColoursTimesAndHeights) {
 }
 
 TEST(Vision, NonePresetIsExact) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   Random positions(99);
   for (int tick = 0; tick < 200; ++tick) {
     const double x = -5.5 + 11.0 * positions.uniform();
@@ -285,8 +295,8 @@ void expect_noise(const std::vector<double>& v, double sigma, const char* what) 
 constexpr int kStatisticFrames = 20000;
 
 TEST(Vision, NoiseMatchesTheRealisticPreset) {
-  VisionRealism realism = realism_presets::realistic();
-  ASSERT_FALSE(set_realism_field(realism, "dribbler_ball_detections", 0.0).has_value());
+  VisionRealism realism = realistic_noise();
+  realism.dribbler_ball_detections = 0.0;
   const Samples s = sample(realism, kStatisticFrames, 3);
   ASSERT_EQ(s.frames, kStatisticFrames);
   expect_noise(s.ball_dx, 0.0014, "ball x");
@@ -298,8 +308,8 @@ TEST(Vision, NoiseMatchesTheRealisticPreset) {
 }
 
 TEST(Vision, MissedDetectionsMatchTheRealisticPreset) {
-  VisionRealism realism = realism_presets::realistic();
-  ASSERT_FALSE(set_realism_field(realism, "dribbler_ball_detections", 0.0).has_value());
+  VisionRealism realism = realistic_noise();
+  realism.dribbler_ball_detections = 0.0;
   const Samples s = sample(realism, kStatisticFrames, 4);
   const double ball_rate = static_cast<double>(s.frames_without_ball) / s.frames;
   const double robot_rate = static_cast<double>(s.robots_missing) / s.robot_slots;
@@ -308,9 +318,9 @@ TEST(Vision, MissedDetectionsMatchTheRealisticPreset) {
 }
 
 TEST(Vision, FalseBallsAppearAtDribblersAtTheirRate) {
-  VisionRealism realism = realism_presets::none();
+  VisionRealism realism = realism_presets::none().vision;
   constexpr double kRate = 5.0;  // [1/s] per robot, high so that the count is large
-  ASSERT_FALSE(set_realism_field(realism, "dribbler_ball_detections", kRate).has_value());
+  realism.dribbler_ball_detections = kRate;
   Vision vision = make_vision(Division::kB, realism, 5);
   const RobotState r = robot(TeamColor::kBlue, 0, 2.0, 1.0, std::numbers::pi / 2.0);
   const RobotSpecs specs;
@@ -343,7 +353,7 @@ TEST(Vision, DelayShiftsFramesByTheVisionDelayInLockStep) {
   Simulator sim(testing::division_b_config());
   testing::place_ball(sim, 1.0, 0.5, 1.0, 0.0);
   testing::place_robot(sim, {TeamColor::kBlue, 0}, -1.0, 0.0, 0.0);
-  const VisionRealism realism = realism_presets::realistic();
+  const VisionRealism realism = realism_presets::realistic().vision;
   Vision vision(default_cameras(sim.config().geometry, Division::kB), realism,
                 sim.config().geometry, sim.config().ball_model, 8);
   std::vector<SSL_WrapperPacket> packets;
@@ -375,8 +385,8 @@ TEST(Vision, DelayShiftsFramesByTheVisionDelayInLockStep) {
 
 TEST(Vision, DeliveredEveryStepAFrameArrivesExactlyAfterTheDelay) {
   Simulator sim(testing::division_b_config());
-  Vision vision(default_cameras(sim.config().geometry, Division::kB), realism_presets::none(),
-                sim.config().geometry, sim.config().ball_model, 8);
+  Vision vision(default_cameras(sim.config().geometry, Division::kB),
+                realism_presets::none().vision, sim.config().geometry, sim.config().ball_model, 8);
   std::vector<SSL_WrapperPacket> packets;
   for (int step = 0; step < 100; ++step) {
     const double now = sim.time();
@@ -393,7 +403,7 @@ TEST(Vision, DeliveredEveryStepAFrameArrivesExactlyAfterTheDelay) {
 }
 
 TEST(Vision, PacketsComeInCaptureOrderThenCameraOrder) {
-  Vision vision = make_vision(Division::kA, realism_presets::none());
+  Vision vision = make_vision(Division::kA, realism_presets::none().vision);
   for (int tick = 0; tick < 5; ++tick) vision.capture(tick * kTick, ball_at(0, 0), {});
   std::vector<SSL_WrapperPacket> packets;
   vision.deliver(10.0, packets);
@@ -408,7 +418,7 @@ TEST(Vision, PacketsComeInCaptureOrderThenCameraOrder) {
 }
 
 TEST(Vision, AnAirborneBallIsReportedWhereEachCameraSeesIt) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   const double x = 0.1, y = 1.5, z = 1.0;  // in the overlap: both cameras see it
   const auto frames = frames_of(vision, 0.0, ball_at(x, y, z), {});
   ASSERT_EQ(frames.size(), 2u);
@@ -434,7 +444,7 @@ TEST(Vision, AnAirborneBallIsReportedWhereEachCameraSeesIt) {
 }
 
 TEST(Vision, GeometryIsSentEverySecondWithFieldCalibrationAndModels) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   std::vector<double> sent_at;
   std::vector<SSL_WrapperPacket> packets;
   for (int tick = 0; tick * kTick < 3.5; ++tick) {
@@ -496,13 +506,14 @@ std::string run_scene(const VisionRealism& realism, std::uint64_t seed) {
 }
 
 TEST(Vision, SameSeedSameBytesDifferentSeedDifferentNoise) {
-  const VisionRealism realism = realism_presets::realistic();
+  const VisionRealism realism = realism_presets::realistic().vision;
   const std::string first = run_scene(realism, 17);
   EXPECT_FALSE(first.empty());
   EXPECT_EQ(first, run_scene(realism, 17));
   EXPECT_NE(first, run_scene(realism, 18));
   // Without noise the seed does not matter.
-  EXPECT_EQ(run_scene(realism_presets::none(), 1), run_scene(realism_presets::none(), 2));
+  EXPECT_EQ(run_scene(realism_presets::none().vision, 1),
+            run_scene(realism_presets::none().vision, 2));
 }
 
 TEST(Vision, RejectsBadConfigurationAndTimeGoingBack) {
@@ -527,13 +538,130 @@ TEST(Vision, RejectsBadConfigurationAndTimeGoingBack) {
 }
 
 TEST(Vision, ObjectsWithNonFinitePositionsAreNotReported) {
-  Vision vision = make_vision(Division::kB, realism_presets::none());
+  Vision vision = make_vision(Division::kB, realism_presets::none().vision);
   const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, std::nan(""), 0.0)};
   const auto frames = frames_of(vision, 0.0, ball_at(std::nan(""), 0.0), robots);
   for (const auto& f : frames) {
     EXPECT_EQ(f.balls_size(), 0);
     EXPECT_EQ(f.robots_blue_size(), 0);
   }
+}
+
+// ---- ER-Force's vision fields beyond noise and misses ---------------------------------------
+
+// One camera 4 m above the field's centre that reports the whole carpet.
+Camera overhead_camera(const FieldGeometry& field) {
+  Camera camera = default_cameras(field, Division::kB)[0];
+  camera.position = {0.0, 0.0, 4.0};
+  camera.region = {-field.carpet_half_length(), field.carpet_half_length(),
+                   -field.carpet_half_width(), field.carpet_half_width()};
+  camera.principal_point = {camera.image_width / 2.0, camera.image_height / 2.0};
+  return camera;
+}
+
+// The balls one overhead camera reports of a ball at (x, y) with one robot at (3, 0), its back
+// towards +x.
+std::vector<SSL_DetectionBall> balls_seen(const VisionRealism& realism, double x, double y) {
+  const FieldGeometry field = FieldGeometry::division_b();
+  Vision vision({overhead_camera(field)}, realism, field, ball_presets::erforce_field(), 1);
+  const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, 3.0, 0.0, std::numbers::pi)};
+  const auto frames = frames_of(vision, 0.0, ball_at(x, y), robots);
+  EXPECT_EQ(frames.size(), 1u);
+  return {frames[0].balls().begin(), frames[0].balls().end()};
+}
+
+TEST(VisionRealism, ABallHiddenBehindARobotIsNotReportedOneBesideItIs) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.invisible_ball = true;
+  const double behind = 3.0 + RobotSpecs{}.radius + kBallRadius + 0.002;
+  // On the line from the camera through the robot: hidden.
+  EXPECT_TRUE(balls_seen(realism, behind, 0.0).empty());
+  // Beside the robot: reported where it is.
+  const auto beside = balls_seen(realism, behind, 0.25);
+  ASSERT_EQ(beside.size(), 1u);
+  EXPECT_NEAR(beside[0].x() / 1000.0, behind, 1e-6);
+  EXPECT_NEAR(beside[0].y() / 1000.0, 0.25, 1e-6);
+  // Without the invisible ball every ball is reported.
+  EXPECT_EQ(balls_seen(realism_presets::none().vision, behind, 0.0).size(), 1u);
+  // With a threshold of 0 even a hidden ball is.
+  realism.ball_visibility_threshold = 0.0;
+  EXPECT_EQ(balls_seen(realism, behind, 0.0).size(), 1u);
+}
+
+TEST(VisionRealism, APartlyHiddenBallIsReportedSmallerAtItsVisiblePart) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.invisible_ball = true;
+  realism.ball_visibility_threshold = 0.1;
+  const double side = RobotSpecs{}.radius;
+  const auto partly = balls_seen(realism, 3.04, side);
+  const auto whole = balls_seen(realism_presets::none().vision, 3.04, side);
+  ASSERT_EQ(partly.size(), 1u);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_LT(partly[0].area(), 0.8 * whole[0].area());
+  EXPECT_GT(partly[0].y(), whole[0].y());  // towards the visible side
+}
+
+TEST(VisionRealism, BallAreaNoiseHasItsStandardDeviation) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.ball_area_noise = 6.5;
+  const FieldGeometry field = FieldGeometry::division_b();
+  Vision vision({overhead_camera(field)}, realism, field, ball_presets::erforce_field(), 3);
+  std::vector<double> areas;
+  std::vector<SSL_WrapperPacket> packets;
+  for (int tick = 0; tick < kStatisticFrames; ++tick) {
+    vision.capture(tick * kTick, ball_at(1.0, 0.5), {});
+    packets.clear();
+    vision.deliver(tick * kTick + 1.0, packets);
+    for (const auto& p : packets) {
+      if (p.has_detection()) areas.push_back(p.detection().balls(0).area());
+    }
+  }
+  const double exact = balls_seen(realism_presets::none().vision, 1.0, 0.5)[0].area();
+  // Areas are whole pixels: rounding adds 1/12 pixel^2 of variance.
+  expect_noise(
+      [&] {
+        std::vector<double> d;
+        for (double a : areas) d.push_back(a - exact);
+        return d;
+      }(),
+      std::sqrt(6.5 * 6.5 + 1.0 / 12.0), "ball area");
+}
+
+TEST(VisionRealism, ObjectsAreShiftedFromTheCentreTowardsTheirCamera) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.object_position_offset = 0.02;
+  Vision vision = make_vision(Division::kB, realism);
+  const std::vector<RobotState> robots = {robot(TeamColor::kBlue, 0, 2.0, -1.0)};
+  const auto frames = frames_of(vision, 0.0, ball_at(2.5, 1.0), robots);
+  // Division B: camera 1 hangs above the +x half, on the x axis: its reports move by +0.02 in x.
+  const SSL_DetectionFrame& f = frame_of_camera(frames, 1);
+  ASSERT_EQ(f.balls_size(), 1);
+  EXPECT_NEAR(f.balls(0).x() / 1000.0, 2.52, 1e-6);
+  EXPECT_NEAR(f.balls(0).y() / 1000.0, 1.0, 1e-6);
+  ASSERT_EQ(f.robots_blue_size(), 1);
+  EXPECT_NEAR(f.robots_blue(0).x() / 1000.0, 2.02, 1e-6);
+  EXPECT_NEAR(f.robots_blue(0).y() / 1000.0, -1.0, 1e-6);
+}
+
+TEST(VisionRealism, CameraPositionsAreReportedOffByTheError) {
+  VisionRealism realism = realism_presets::none().vision;
+  realism.camera_position_error = 0.25;
+  Vision vision = make_vision(Division::kB, realism, 5);
+  const Vision exact = make_vision(Division::kB, realism_presets::none().vision, 5);
+  ASSERT_EQ(vision.geometry().calib_size(), 2);
+  std::vector<Eigen::Vector3d> errors;
+  for (int i = 0; i < 2; ++i) {
+    const SSL_GeometryCameraCalibration& c = vision.geometry().calib(i);
+    const SSL_GeometryCameraCalibration& e = exact.geometry().calib(i);
+    errors.emplace_back(c.derived_camera_world_tx() - e.derived_camera_world_tx(),
+                        c.derived_camera_world_ty() - e.derived_camera_world_ty(),
+                        c.derived_camera_world_tz() - e.derived_camera_world_tz());
+    EXPECT_NEAR(errors.back().norm(), 250.0, 0.01) << "camera " << i;  // [mm]
+  }
+  EXPECT_GT((errors[0] - errors[1]).norm(), 1.0);  // a direction of its own per camera
+  // Detections are not affected.
+  const auto noisy = frames_of(vision, 0.0, ball_at(2.5, 1.0), {});
+  EXPECT_NEAR(frame_of_camera(noisy, 1).balls(0).x() / 1000.0, 2.5, 1e-6);
 }
 
 }  // namespace
