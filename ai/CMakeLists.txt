@@ -6,6 +6,9 @@ add_library(susano_ai
   interception.cpp
   man_to_man.cpp
   possession.cpp
+  roles/hungarian.cpp
+  roles/role_assignment.cpp
+  roles/time_cost.cpp
   team_frame.cpp
 )
 target_link_libraries(susano_ai

@@ -11,3 +11,11 @@ susano_add_test(NAME ai_prediction_tests
     man_to_man_test.cpp
     possession_test.cpp
   LIBS susano_ai)
+# Role assignment (Hungarian, tiers, hysteresis).
+susano_add_test(NAME ai_roles_tests
+  SOURCES
+    allocation_counter.cpp
+    roles/hungarian_test.cpp
+    roles/role_assignment_test.cpp
+  LIBS susano_ai)
+target_include_directories(ai_roles_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
