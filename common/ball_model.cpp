@@ -230,6 +230,38 @@ Run make_run(const BallModelParams& p, double v0, BallPhase start) {
   return run;
 }
 
+/// Calls `sink` with each flight of a ball chipped at `speed` [m/s] and `angle` [rad], at most
+/// `max_hops` of them, until a hop would stay below min_hop_height.
+template <typename Sink>
+void for_each_chip_hop(const BallModelParams& params, double speed, double angle,
+                       std::size_t max_hops, Sink sink) {
+  const double v = speed_input(speed);
+  const double a = angle_input(angle);
+  const double g = params.gravity;
+  double v_xy = std::cos(a) * v;
+  double v_z = std::sin(a) * v;
+  double t = 0.0;
+  double d = 0.0;
+  for (std::size_t count = 0; count < max_hops; ++count) {
+    const double apex = v_z * v_z / (2.0 * g);  // v_z^2 / (2 g)
+    if (apex < params.min_hop_height || apex <= 0.0) break;
+    const double flight = 2.0 * v_z / g;  // 2 v_z / g
+    ChipHop hop;
+    hop.t_start = t;
+    hop.t_touchdown = t + flight;
+    hop.distance_start = d;
+    hop.distance_touchdown = d + v_xy * flight;
+    hop.apex_height = apex;
+    hop.v_xy = v_xy;
+    hop.v_z = v_z;
+    t = hop.t_touchdown;
+    d = hop.distance_touchdown;
+    v_xy *= count == 0 ? params.chip.damping_xy_first_hop : params.chip.damping_xy_other_hops;
+    v_z *= params.chip.damping_z;
+    sink(hop);
+  }
+}
+
 /// Horizontal speed [m/s] after the last touchdown of `hops` (a chip at `speed`, `angle`).
 double rolling_speed_after(const ChipFixedLossParams& chip, const std::vector<ChipHop>& hops,
                            double speed, double angle) {
@@ -305,33 +337,17 @@ double BallModel::kick_speed_for(double distance, double arrival_speed) const {
 }
 
 std::vector<ChipHop> BallModel::chip_hops(double speed, double angle) const {
-  const double v = speed_input(speed);
-  const double a = angle_input(angle);
-  const double g = params_.gravity;
-  double v_xy = std::cos(a) * v;
-  double v_z = std::sin(a) * v;
-  double t = 0.0;
-  double d = 0.0;
   std::vector<ChipHop> hops;
-  while (hops.size() < kMaxChipHops) {
-    const double apex = v_z * v_z / (2.0 * g);  // v_z^2 / (2 g)
-    if (apex < params_.min_hop_height || apex <= 0.0) break;
-    const double flight = 2.0 * v_z / g;  // 2 v_z / g
-    ChipHop hop;
-    hop.t_start = t;
-    hop.t_touchdown = t + flight;
-    hop.distance_start = d;
-    hop.distance_touchdown = d + v_xy * flight;
-    hop.apex_height = apex;
-    hop.v_xy = v_xy;
-    hop.v_z = v_z;
-    t = hop.t_touchdown;
-    d = hop.distance_touchdown;
-    v_xy *= hops.empty() ? params_.chip.damping_xy_first_hop : params_.chip.damping_xy_other_hops;
-    v_z *= params_.chip.damping_z;
-    hops.push_back(hop);
-  }
+  for_each_chip_hop(params_, speed, angle, kMaxChipHops,
+                    [&hops](const ChipHop& hop) { hops.push_back(hop); });
   return hops;
+}
+
+std::size_t BallModel::chip_hops(double speed, double angle, std::span<ChipHop> out) const {
+  std::size_t count = 0;
+  for_each_chip_hop(params_, speed, angle, std::min(out.size(), kMaxChipHops),
+                    [&](const ChipHop& hop) { out[count++] = hop; });
+  return count;
 }
 
 double BallModel::chip_rolling_speed(double speed, double angle) const {

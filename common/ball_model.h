@@ -137,6 +137,9 @@ class BallModel {
   /// a hop would stay below min_hop_height. The ball then rolls from the last touchdown. Empty
   /// when even the first flight would stay that low: the ball rolls from the kick point.
   std::vector<ChipHop> chip_hops(double speed, double angle) const;
+  /// The same flights written into `out` without allocating: at most out.size() of them (later
+  /// ones are left out); returns how many were written.
+  std::size_t chip_hops(double speed, double angle, std::span<ChipHop> out) const;
   /// Speed [m/s] at which the chipped ball starts rolling: the horizontal speed after the last
   /// touchdown's damping (cos(a) v when there are no hops).
   double chip_rolling_speed(double speed, double angle) const;

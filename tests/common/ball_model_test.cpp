@@ -2,6 +2,7 @@
 // itself (inverse functions, continuity), plus the guards against bad input.
 #include "common/ball_model.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -434,6 +435,23 @@ TEST(ChipModel, FirstAndOtherHopDampingDiffer) {
   EXPECT_NEAR(hops[2].v_xy, 0.95 * hops[1].v_xy, 1e-12);
   EXPECT_NEAR(hops[1].v_z, 0.5 * hops[0].v_z, 1e-12);
   EXPECT_NEAR(hops[1].apex_height, 0.25 * hops[0].apex_height, 1e-12);
+}
+
+TEST(ChipModel, HopsIntoABufferAreTheSameHops) {
+  const BallModel m;
+  const std::vector<ChipHop> all = m.chip_hops(4.0, kDeg45);
+  std::array<ChipHop, 16> buffer;
+  ASSERT_EQ(m.chip_hops(4.0, kDeg45, buffer), all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(buffer[i].t_touchdown, all[i].t_touchdown);
+    EXPECT_EQ(buffer[i].distance_touchdown, all[i].distance_touchdown);
+    EXPECT_EQ(buffer[i].v_xy, all[i].v_xy);
+    EXPECT_EQ(buffer[i].v_z, all[i].v_z);
+  }
+  // A short buffer takes the first flights only.
+  std::array<ChipHop, 2> two;
+  ASSERT_EQ(m.chip_hops(4.0, kDeg45, two), 2u);
+  EXPECT_EQ(two[1].distance_start, all[1].distance_start);
 }
 
 TEST(ChipModel, FlatChipsDoNotFly) {
