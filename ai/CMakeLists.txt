@@ -3,6 +3,9 @@
 add_library(susano_ai
   ball_prediction.cpp
   bang_bang.cpp
+  evaluation/open_angles.cpp
+  evaluation/reach.cpp
+  evaluation/shot.cpp
   interception.cpp
   man_to_man.cpp
   possession.cpp

@@ -19,3 +19,12 @@ susano_add_test(NAME ai_roles_tests
     roles/role_assignment_test.cpp
   LIBS susano_ai)
 target_include_directories(ai_roles_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Evaluation: shots, passes, the keeper's position, threats.
+susano_add_test(NAME ai_evaluation_tests
+  SOURCES
+    allocation_counter.cpp
+    evaluation/open_angles_test.cpp
+    evaluation/reach_test.cpp
+    evaluation/shot_test.cpp
+  LIBS susano_ai)
+target_include_directories(ai_evaluation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
