@@ -23,11 +23,9 @@ inline double assignment_cost(double cost) {
                              : kInfeasibleCost;
 }
 
-/// Assigns min(rows, cols) pairs with the smallest total of `costs` (row-major, rows x cols).
-/// Totals equal after rounding go to the lower row indices (when rows > cols), then pair lower
-/// rows with lower columns. Writes each row's column (-1: none) into `column_of_row` (at least
-/// `rows` long) and returns the total of the assigned (clamped) costs; returns 0 and assigns
-/// nothing when a size is out of range or a span is too short. Allocation-free.
+/// The min(rows, cols) pairs with the smallest total of `costs` (rows x cols, row-major): each
+/// row's column (-1: none) into `column_of_row`; returns the total. Ties go to lower rows, then
+/// pair low rows with low columns. Bad sizes: 0, nothing written. Allocation-free.
 double min_cost_assignment(std::span<const double> costs, int rows, int cols,
                            std::span<int> column_of_row);
 

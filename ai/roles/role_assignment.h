@@ -20,8 +20,8 @@ struct Role {
 
 /// How stable the assignment is.
 struct RoleAssignmentParams {
-  /// [s] A tier keeps last tick's robots on its roles unless the optimum saves more than this
-  /// in total: about ten times the noise of a time-to-reach under vision noise (Susano's choice).
+  /// [s] A tier keeps last tick's robots on their roles unless the optimum saves more than this
+  /// in total (about ten times the noise of a time to reach; Susano's choice).
   double switch_margin = 0.2;
 };
 
@@ -39,10 +39,8 @@ class RoleAssigner {
  public:
   explicit RoleAssigner(RoleAssignmentParams params = {}) : params_(params) {}
 
-  /// `robot_ids`: our robots (at most kMaxAssignmentRows, in id order so that ties go to the
-  /// lower id); `keeper_id`: the referee's goalkeeper, taken out of every tier; `roles` (at most
-  /// kMaxAssignmentCols); `costs`: robots x roles, row-major [s] (the keeper's row is unused).
-  /// Sizes out of range or a short `costs` give an empty assignment (and forget the last one).
+  /// Our `robot_ids` (id order: ties go to the lower id), the referee's `keeper_id`, `roles`, and
+  /// `costs` robots x roles row-major [s]. Bad sizes give an empty assignment.
   RoleAssignment assign(std::span<const std::uint32_t> robot_ids,
                         std::optional<std::uint32_t> keeper_id, std::span<const Role> roles,
                         std::span<const double> costs);

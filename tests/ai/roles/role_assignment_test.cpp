@@ -193,7 +193,7 @@ TEST(RoleAssignment, BadSizesGiveAnEmptyAssignment) {
 
 TEST(RoleAssignment, TimeCostsAreBangBangTimes) {
   // At rest, 3 m along x with 3 m/s^2 up, 6 m/s^2 braking, 3 m/s: speed up 1 s (1.5 m), cruise
-  // 0.25 s (0.75 m), brake 0.5 s (0.75 m): 1.75 s.
+  // 0.25 s (0.75 m), brake 0.5 s (0.75 m): 1.75 s, in both models.
   std::vector<TrackedRobot> robots(2);
   robots[1].position = Vec2(1.0, 1.0);
   robots[1].velocity = Vec2(0.5, -0.2);
@@ -202,8 +202,23 @@ TEST(RoleAssignment, TimeCostsAreBangBangTimes) {
   std::vector<double> costs(4);
   fill_time_costs(robots, targets, limits, costs);
   EXPECT_NEAR(costs[0], 1.75, kEps);
+  fill_time_costs(robots, targets, limits, costs, TimeCostModel::kSynchronized);
+  EXPECT_NEAR(costs[0], 1.75, kEps);
   EXPECT_EQ(costs[3],
             bang_bang_time_2d(robots[1].position, targets[1], robots[1].velocity, limits));
+  // Moving across the line at 1.2 m/s to a target 0.05 m ahead: braking the 1.2 m/s (0.2 s,
+  // 0.12 m aside) and coming back takes longer than the 0.05 m along the line.
+  const Vec2 v(0.0, 1.2);
+  EXPECT_EQ(time_cost(Vec2::Zero(), v, Vec2(0.05, 0.0), limits),
+            bang_bang_time(0.0, 1.2, limits));
+  EXPECT_GT(time_cost(Vec2::Zero(), v, Vec2(0.05, 0.0), limits),
+            bang_bang_time(0.05, 0.0, limits));
+  // The straight-line model never promises more than twice the synchronized time here, and
+  // never less than the along-the-line part of it.
+  const double fast = time_cost(robots[1].position, robots[1].velocity, targets[1], limits);
+  const double exact = costs[3];
+  EXPECT_GT(fast, 0.5 * exact);
+  EXPECT_LE(fast, exact + 1e-6);
 }
 
 TEST(RoleAssignment, NoAllocationPerTick) {
