@@ -4,6 +4,11 @@ add_library(susano_ai
   ball_prediction.cpp
   bang_bang.cpp
   evaluation/open_angles.cpp
+  evaluation/pass.cpp
+  evaluation/pass_path.cpp
+  evaluation/pass_risk.cpp
+  evaluation/pass_sampler.cpp
+  evaluation/passing_lane.cpp
   evaluation/reach.cpp
   evaluation/shot.cpp
   interception.cpp

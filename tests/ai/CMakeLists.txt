@@ -24,6 +24,9 @@ susano_add_test(NAME ai_evaluation_tests
   SOURCES
     allocation_counter.cpp
     evaluation/open_angles_test.cpp
+    evaluation/pass_path_test.cpp
+    evaluation/pass_sampler_test.cpp
+    evaluation/pass_test.cpp
     evaluation/reach_test.cpp
     evaluation/shot_test.cpp
   LIBS susano_ai)
