@@ -3,6 +3,7 @@
 add_library(susano_ai
   ball_prediction.cpp
   bang_bang.cpp
+  evaluation/goalie_position.cpp
   evaluation/open_angles.cpp
   evaluation/pass.cpp
   evaluation/pass_path.cpp

@@ -23,6 +23,7 @@ target_include_directories(ai_roles_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 susano_add_test(NAME ai_evaluation_tests
   SOURCES
     allocation_counter.cpp
+    evaluation/goalie_position_test.cpp
     evaluation/open_angles_test.cpp
     evaluation/pass_path_test.cpp
     evaluation/pass_sampler_test.cpp
