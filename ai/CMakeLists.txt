@@ -12,6 +12,7 @@ add_library(susano_ai
   evaluation/passing_lane.cpp
   evaluation/reach.cpp
   evaluation/shot.cpp
+  evaluation/threat.cpp
   interception.cpp
   man_to_man.cpp
   possession.cpp

@@ -30,5 +30,6 @@ susano_add_test(NAME ai_evaluation_tests
     evaluation/pass_test.cpp
     evaluation/reach_test.cpp
     evaluation/shot_test.cpp
+    evaluation/threat_test.cpp
   LIBS susano_ai)
 target_include_directories(ai_evaluation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
