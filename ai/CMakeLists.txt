@@ -24,3 +24,9 @@ add_library(susano_ai
 target_link_libraries(susano_ai
   PUBLIC susano_common
   PRIVATE susano_warnings)
+
+if(SUSANO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(ai_benchmark bench/evaluation_benchmark.cpp)
+  target_link_libraries(ai_benchmark PRIVATE susano_ai benchmark::benchmark susano_warnings)
+endif()
