@@ -58,14 +58,14 @@ Vec2 target_point(const OpenAngles& angles, const Vec2& from, const Segment& tar
 ViewCone::ViewCone(const Vec2& from, const Segment& target) : from_(from) {
   const Vec2 along = target.b - target.a;
   const double length = along.norm();
-  if (length < kMinLength) return;
+  if (!(length >= kMinLength)) return;  // also NaN
   normal_ = perpendicular(along) / length;
   depth_ = (target.a - from).dot(normal_);
   if (depth_ < 0.0) {
     normal_ = -normal_;
     depth_ = -depth_;
   }
-  if (depth_ < kMinLength) return;
+  if (!(depth_ >= kMinLength)) return;  // also NaN
   const Vec2 da = target.a - from;
   const Vec2 db = target.b - from;
   const bool a_first = cross(da, db) >= 0.0;  // b is counter-clockwise of a

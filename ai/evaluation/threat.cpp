@@ -63,6 +63,7 @@ Threats rate_threats(const WorldState& world, const BallModel& model, const Thre
     ThreatRating& t = out.ratings[out.count++];
     t.id = r.id;
     t.index = static_cast<int>(i);
+    if (!is_finite(r.position)) continue;  // a bad track rates 0
     const double d = (r.position - goal).norm();
     t.proximity = std::clamp((params.far_distance - d) /
                                  std::max(params.far_distance - params.near_distance, kMinDivisor),

@@ -64,7 +64,8 @@ TEST(GoaliePosition, BallOnOrBehindTheGoalLine) {
 }
 
 BallTrajectory rolling(Vec2 position, Vec2 velocity) {
-  return BallTrajectory(fixture::model(), position, velocity, {BallPhase::kRolling, velocity.norm()});
+  return BallTrajectory(fixture::model(), position, velocity,
+                        {BallPhase::kRolling, velocity.norm()});
 }
 
 TEST(ShotOnGoal, CrossingPointTimeAndSpeed) {

@@ -90,6 +90,13 @@ TEST(OpenAngles, NothingVisibleFromTheLineOrOfAPoint) {
   EXPECT_EQ(open_angles(Vec2::Zero(), Segment{Vec2(4.0, 0.0), Vec2(4.0, 0.0)}, {}).count, 0);
 }
 
+TEST(OpenAngles, NonFiniteInputSeesNothing) {
+  const double nan = std::nan("");
+  EXPECT_EQ(open_angles(Vec2(nan, 0.0), kGoal, {}).count, 0);
+  const std::vector<Circle> obstacles = {{Vec2(nan, 0.0), 0.2}};
+  EXPECT_EQ(open_angles(Vec2::Zero(), kGoal, obstacles).count, 1);  // a NaN disc blocks nothing
+}
+
 TEST(OpenAngles, TargetBehindTheViewerAtMinusX) {
   // Our own goal seen from the field: the reference is pi, the angles stay relative to it.
   const Segment own{Vec2(-4.5, 0.5), Vec2(-4.5, -0.5)};

@@ -19,8 +19,8 @@ WorldState scene() {
   w.ours = {fixture::robot(0, true, Vec2(-0.1, 0.0)), fixture::robot(1, true, Vec2(1.5, 1.5)),
             fixture::robot(2, true, Vec2(1.5, -1.5)), fixture::robot(9, true, Vec2(-4.3, 0.0))};
   w.their_keeper = 5;
-  w.theirs = {fixture::robot(3, false, Vec2(0.75, -0.75)), fixture::robot(4, false, Vec2(1.8, -1.2)),
-              fixture::robot(5, false, Vec2(4.4, 0.0))};
+  w.theirs = {fixture::robot(3, false, Vec2(0.75, -0.75)),
+              fixture::robot(4, false, Vec2(1.8, -1.2)), fixture::robot(5, false, Vec2(4.4, 0.0))};
   return w;
 }
 
@@ -95,14 +95,14 @@ TEST(PassSampler, PlanningAheadWithAKickDelay) {
   PassParams later;
   later.kick_delay = 1.0;
   const Vec2 to(0.7, 2.5);
-  EXPECT_LT(rate_pass(w, fixture::model(), w.ball.position, to, &w.ours[1], PassKind::kStraight,
-                      now)
-                .receiver_factor,
-            0.5);
-  EXPECT_EQ(rate_pass(w, fixture::model(), w.ball.position, to, &w.ours[1], PassKind::kStraight,
-                      later)
-                .receiver_factor,
-            1.0);
+  EXPECT_LT(
+      rate_pass(w, fixture::model(), w.ball.position, to, &w.ours[1], PassKind::kStraight, now)
+          .receiver_factor,
+      0.5);
+  EXPECT_EQ(
+      rate_pass(w, fixture::model(), w.ball.position, to, &w.ours[1], PassKind::kStraight, later)
+          .receiver_factor,
+      1.0);
 }
 
 TEST(PassSamplerUpdate, SpreadOverTicksItFindsAtLeastAsGoodAPass) {

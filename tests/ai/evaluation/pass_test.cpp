@@ -15,9 +15,9 @@ namespace {
 constexpr double kEps = 1e-6;
 
 TEST(Pass, StraightPassArrivesAtTheReceiveSpeed) {
-  // 3 m to arrive at 1.5 m/s (not the default): kick 2.772436 m/s (rolling on arrival), 1.633582 s. The receiver
-  // stands there; nobody is in the way; from (3, 0) the goal is open by 2 atan(0.46 / 1.5) =
-  // 0.595 rad at 1.5 m: every term is 1.
+  // 3 m to arrive at 1.5 m/s (not the default): kick 2.772436 m/s (rolling on arrival), 1.633582 s.
+  // The receiver stands there; nobody is in the way; from (3, 0) the goal is open by 2 atan(0.46
+  // / 1.5) = 0.595 rad at 1.5 m: every term is 1.
   WorldState w = fixture::world(Division::kB);
   w.ours.push_back(fixture::robot(5, true, Vec2(3.0, 0.0)));
   PassParams slow;
@@ -48,10 +48,10 @@ TEST(Pass, ReceiverLateLowersTheRating) {
   EXPECT_NEAR(r.receiver_factor, 0.567163, kEps);
   EXPECT_NEAR(r.rating, r.receiver_factor, 1e-12);  // the other terms are 1
   // Without a receiver the term is 1.
-  EXPECT_EQ(rate_pass(w, fixture::model(), Vec2::Zero(), Vec2(3.0, 0.0), nullptr,
-                      PassKind::kStraight)
-                .receiver_factor,
-            1.0);
+  EXPECT_EQ(
+      rate_pass(w, fixture::model(), Vec2::Zero(), Vec2(3.0, 0.0), nullptr, PassKind::kStraight)
+          .receiver_factor,
+      1.0);
 }
 
 TEST(Pass, RefusedPasses) {

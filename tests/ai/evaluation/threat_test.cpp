@@ -89,6 +89,16 @@ TEST(Threat, TiesGoToTheLowerIdAndBehindTheLineHasNoAngle) {
   EXPECT_EQ(rating_of(t, 6).open_angle, 0.0);
 }
 
+TEST(Threat, ABadTrackRatesZeroAndSortsLast) {
+  WorldState w = defended();
+  w.theirs = {fixture::robot(1, false, Vec2(std::nan(""), 0.0)),
+              fixture::robot(2, false, Vec2(2.5, 0.0))};
+  const Threats t = rate_threats(w, fixture::model());
+  EXPECT_EQ(t.ratings[0].id, 2u);
+  EXPECT_EQ(t.ratings[1].id, 1u);
+  EXPECT_EQ(t.ratings[1].threat, 0.0);
+}
+
 TEST(Threat, ComposesWithManToManAndRoleAssignment) {
   // Man2Man in three steps: rate the threats, put a marker position (TDP eq. (9)-(13)) on each
   // of the top two, assign our two field robots by time to reach them.
