@@ -15,11 +15,32 @@ add_library(susano_ai
   evaluation/threat.cpp
   interception.cpp
   man_to_man.cpp
+  navigation/motion_constraints.cpp
+  navigation/motion_control.cpp
+  navigation/navigation_geometry.cpp
+  navigation/navigator.cpp
+  navigation/obstacles.cpp
+  navigation/path_planner.cpp
+  navigation/robot_model.cpp
+  navigation/trajectory_1d.cpp
+  navigation/trajectory_2d.cpp
   possession.cpp
   roles/hungarian.cpp
   roles/role_assignment.cpp
   roles/time_cost.cpp
   team_frame.cpp
+  tracking/acceleration_estimator.cpp
+  tracking/ball_filter.cpp
+  tracking/ball_track.cpp
+  tracking/ball_tracker.cpp
+  tracking/camera_model.cpp
+  tracking/capture_clock.cpp
+  tracking/chip_fit.cpp
+  tracking/command_history.cpp
+  tracking/onboard_model.cpp
+  tracking/robot_filter.cpp
+  tracking/robot_tracker.cpp
+  tracking/tracker.cpp
 )
 target_link_libraries(susano_ai
   PUBLIC susano_common
@@ -27,6 +48,9 @@ target_link_libraries(susano_ai
 
 if(SUSANO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(ai_benchmark bench/evaluation_benchmark.cpp)
+  add_executable(ai_benchmark
+    bench/evaluation_benchmark.cpp
+    bench/navigation_benchmark.cpp
+    bench/tracker_benchmark.cpp)
   target_link_libraries(ai_benchmark PRIVATE susano_ai benchmark::benchmark susano_warnings)
 endif()

@@ -133,5 +133,3 @@ BENCHMARK(BM_RoleAssignment)->Arg(1)->Arg(0)->ArgName("costs")->Unit(benchmark::
 
 }  // namespace
 }  // namespace susano::ai
-
-BENCHMARK_MAIN();

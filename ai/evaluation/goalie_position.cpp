@@ -89,7 +89,7 @@ ClearDecision ball_to_clear(const FieldGeometry& field, const TrackedBall& ball,
   ClearDecision d;
   d.in_area = field.in_defense_area(-1, ball.position, -params.clear_area_margin);
   d.slow = ball.velocity.norm() <= params.clear_max_speed;
-  d.clear = ball.visible && d.in_area && d.slow;
+  d.clear = ball.visible && !ball.flying && d.in_area && d.slow;
   return d;
 }
 

@@ -62,7 +62,7 @@ Vec2 shot_block_point(const BallTrajectory& ball, const GoalCrossing& crossing, 
 
 /// Whether the keeper should clear the ball.
 struct ClearDecision {
-  bool clear = false;    // visible, in our defense area and slow
+  bool clear = false;    // visible, on the ground, in our defense area and slow
   bool in_area = false;  // in our defense area (by clear_area_margin)
   bool slow = false;     // at most clear_max_speed
 };

@@ -50,7 +50,7 @@ Threats rate_threats(const WorldState& world, const BallModel& model, const Thre
   double holder_distance = params.ball_holder_distance;
   for (std::size_t i = 0; i < world.theirs.size(); ++i) {
     const double d = (world.theirs[i].position - world.ball.position).norm();
-    if (world.ball.visible && d <= holder_distance) {
+    if (world.ball.visible && !world.ball.flying && d <= holder_distance) {
       holder_distance = d;
       holder = static_cast<int>(i);
     }

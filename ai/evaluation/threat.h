@@ -26,7 +26,8 @@ struct ThreatParams {
   double good_open_angle = 0.3;
   /// [m] Aim margin inside our posts, as ShotParams::post_margin.
   double post_margin = 0.04;
-  /// [m] An opponent centred this close to the ball holds it: threat 1 (Susano's choice).
+  /// [m] An opponent centred this close to the ball (on the ground) holds it: threat 1
+  /// (Susano's choice).
   double ball_holder_distance = 0.2;
   /// Weights of proximity, open angle, receiving (normalised by their sum; Susano's choice).
   double proximity_weight = 0.4;

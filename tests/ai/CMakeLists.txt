@@ -11,6 +11,34 @@ susano_add_test(NAME ai_prediction_tests
     man_to_man_test.cpp
     possession_test.cpp
   LIBS susano_ai)
+
+# Navigation: trajectories, obstacles, path search, motion control, and lock-step runs against
+# the simulator (tests may link the simulator; ai/ itself never includes sim/).
+susano_add_test(NAME ai_navigation_tests
+  SOURCES
+    allocation_counter.cpp
+    navigation/detection_world.cpp
+    navigation/motion_control_test.cpp
+    navigation/navigation_lockstep_test.cpp
+    navigation/navigator_test.cpp
+    navigation/obstacles_test.cpp
+    navigation/path_planner_test.cpp
+    navigation/trajectory_test.cpp
+  LIBS susano_ai susano_sim)
+# The tracker (ai/tracking): filters, ball choice, chips, delay (unit tests on synthetic frames),
+# and measured against the simulator's ground truth under realistic vision (lock-step).
+susano_add_test(NAME ai_tracker_tests
+  SOURCES
+    allocation_counter.cpp
+    tracking/ball_flight_test.cpp
+    tracking/robot_filter_test.cpp
+    tracking/synthetic_vision.cpp
+    tracking/tracker_harness.cpp
+    tracking/tracker_measurement.cpp
+    tracking/tracker_measurement_test.cpp
+    tracking/tracker_test.cpp
+  LIBS susano_ai susano_sim)
+target_include_directories(ai_tracker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Role assignment (Hungarian, tiers, hysteresis).
 susano_add_test(NAME ai_roles_tests
   SOURCES

@@ -1,6 +1,7 @@
 // Trace JSON Lines: round trips, the field on the first line only, and errors that name the
 // file, the line and the member.
 #include "common/trace.h"
+#include "common/geometry.h"
 
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,7 @@ TraceFrame full_frame() {
   f.referee.command = "BALL_PLACEMENT_BLUE";
   f.referee.blue_score = 2;
   f.referee.yellow_score = 1;
-  f.referee.designated_position = Eigen::Vector2d(1.5, -2.0);
+  f.referee.designated_position = Vec2(1.5, -2.0);
   f.referee.stage_time_left = 123.5;
   f.events.push_back({"kick", 12.3, TeamColor::kBlue, 3u, 5.5, ""});
   f.events.push_back(
@@ -34,10 +35,10 @@ TraceFrame full_frame() {
   Annotations& a = f.blue_annotations;
   a.strategy = "PassShoot";
   a.possession = "friend";
-  a.robots.push_back({3, "SendPass", "Pass_kick", Eigen::Vector2d(2.0, 1.0)});
+  a.robots.push_back({3, "SendPass", "Pass_kick", Vec2(2.0, 1.0)});
   a.robots.push_back({4, "ReceiveBall", "", std::nullopt});
-  a.pass_line = std::pair{Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(3.0, -1.0)};
-  a.intercept_point = Eigen::Vector2d(2.5, 0.25);
+  a.pass_line = std::pair{Vec2(1.0, 2.0), Vec2(3.0, -1.0)};
+  a.intercept_point = Vec2(2.5, 0.25);
   a.notes = {{"zeta", "last"}, {"alpha", "first?"}};
   f.yellow_annotations.strategy = "Man2Man";
   return f;
@@ -386,7 +387,7 @@ TEST(Trace, WriterRejectsNonFiniteNumbers) {
     EXPECT_NE(std::string(e.what()).find("robots[1].vy"), std::string::npos) << e.what();
   }
   frame = full_frame();
-  frame.blue_annotations.intercept_point = Eigen::Vector2d(INFINITY, 0.0);
+  frame.blue_annotations.intercept_point = Vec2(INFINITY, 0.0);
   EXPECT_THROW(to_json_line(frame, nullptr), std::invalid_argument);
 }
 
@@ -396,6 +397,92 @@ TEST(Trace, WriterToAnUnwritablePathNamesIt) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/out.jsonl"), std::string::npos);
+  }
+}
+
+// ---- gzip-compressed traces ---------------------------------------------------------------------
+
+TEST(Trace, GzipNameWritesACompressedFileThatReadsBack) {
+  TempFile file("roundtrip.jsonl.gz");
+  {
+    TraceWriter writer(file.path(), FieldGeometry::division_b());
+    for (int i = 0; i < 200; ++i) {
+      TraceFrame frame = full_frame();
+      frame.t = i * 0.015;
+      writer.write(frame);
+    }
+  }
+  std::ifstream raw(file.path(), std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  raw.read(reinterpret_cast<char*>(magic), 2);
+  EXPECT_EQ(magic[0], 0x1f);  // gzip's magic number (RFC 1952)
+  EXPECT_EQ(magic[1], 0x8b);
+
+  const Trace trace = read_trace(file.path());
+  ASSERT_TRUE(trace.field);
+  EXPECT_EQ(trace.field->division, Division::kB);
+  ASSERT_EQ(trace.frames.size(), 200u);
+  TraceFrame expected = full_frame();
+  expected.t = 199 * 0.015;
+  expect_same(expected, trace.frames[199]);
+  // Compressed it is several times smaller than the same lines in a plain file.
+  EXPECT_LT(std::filesystem::file_size(file.path()) * 4, 200 * valid_line().size());
+}
+
+TEST(Trace, PlainFileIsReadWhateverItsName) {
+  TempFile file("plain_named.jsonl.gz");
+  file.write(valid_line() + "\n");
+  const Trace trace = read_trace(file.path());
+  ASSERT_EQ(trace.frames.size(), 1u);
+  expect_same(full_frame(), trace.frames[0]);
+}
+
+TEST(Trace, TruncatedGzipFileIsAnErrorNamingTheFile) {
+  TempFile file("cut.jsonl.gz");
+  {
+    TraceWriter writer(file.path(), std::nullopt);
+    for (int i = 0; i < 500; ++i) writer.write(full_frame());
+  }
+  const auto size = std::filesystem::file_size(file.path());
+  std::filesystem::resize_file(file.path(), size / 2);
+  try {
+    read_trace(file.path());
+    FAIL() << "a cut-off compressed trace was read";
+  } catch (const TraceError& e) {
+    EXPECT_EQ(e.file(), file.path());
+    EXPECT_GT(e.line(), 0u);
+  }
+}
+
+TEST(Trace, WriterLeavesNoHalfLineWhenANumberIsNotFinite) {
+  std::ostringstream out;
+  {
+    TraceWriter writer(out, std::nullopt);
+    writer.write(full_frame());
+    TraceFrame bad = full_frame();
+    bad.robots[1].vx = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(writer.write(bad), std::invalid_argument);
+    writer.write(full_frame());
+    writer.flush();
+  }
+  std::istringstream in(out.str());
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    EXPECT_NO_THROW(parse_json_line(line)) << line;
+    ++lines;
+  }
+  EXPECT_EQ(lines, 2);
+}
+
+TEST(Trace, NonFiniteNumberNamesItsMember) {
+  TraceFrame frame = full_frame();
+  frame.robots[1].omega = std::numeric_limits<double>::infinity();
+  try {
+    to_json_line(frame, nullptr);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("robots[1].omega"), std::string::npos) << e.what();
   }
 }
 

@@ -118,6 +118,9 @@ TEST(ClearBall, SlowBallInOurDefenseArea) {
   ball.position = Vec2(-4.2, 0.3);
   ball.visible = false;
   EXPECT_FALSE(ball_to_clear(field(), ball).clear);
+  ball.visible = true;
+  ball.flying = true;  // a chip coming down over the area: not yet
+  EXPECT_FALSE(ball_to_clear(field(), ball).clear);
 }
 
 }  // namespace
