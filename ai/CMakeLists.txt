@@ -3,6 +3,16 @@
 add_library(susano_ai
   ball_prediction.cpp
   bang_bang.cpp
+  evaluation/goalie_position.cpp
+  evaluation/open_angles.cpp
+  evaluation/pass.cpp
+  evaluation/pass_path.cpp
+  evaluation/pass_risk.cpp
+  evaluation/pass_sampler.cpp
+  evaluation/passing_lane.cpp
+  evaluation/reach.cpp
+  evaluation/shot.cpp
+  evaluation/threat.cpp
   interception.cpp
   man_to_man.cpp
   navigation/motion_constraints.cpp
@@ -15,6 +25,9 @@ add_library(susano_ai
   navigation/trajectory_1d.cpp
   navigation/trajectory_2d.cpp
   possession.cpp
+  roles/hungarian.cpp
+  roles/role_assignment.cpp
+  roles/time_cost.cpp
   team_frame.cpp
   tracking/acceleration_estimator.cpp
   tracking/ball_filter.cpp
@@ -35,6 +48,9 @@ target_link_libraries(susano_ai
 
 if(SUSANO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(ai_benchmark bench/navigation_benchmark.cpp bench/tracker_benchmark.cpp)
+  add_executable(ai_benchmark
+    bench/evaluation_benchmark.cpp
+    bench/navigation_benchmark.cpp
+    bench/tracker_benchmark.cpp)
   target_link_libraries(ai_benchmark PRIVATE susano_ai benchmark::benchmark susano_warnings)
 endif()

@@ -39,3 +39,25 @@ susano_add_test(NAME ai_tracker_tests
     tracking/tracker_test.cpp
   LIBS susano_ai susano_sim)
 target_include_directories(ai_tracker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Role assignment (Hungarian, tiers, hysteresis).
+susano_add_test(NAME ai_roles_tests
+  SOURCES
+    allocation_counter.cpp
+    roles/hungarian_test.cpp
+    roles/role_assignment_test.cpp
+  LIBS susano_ai)
+target_include_directories(ai_roles_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Evaluation: shots, passes, the keeper's position, threats.
+susano_add_test(NAME ai_evaluation_tests
+  SOURCES
+    allocation_counter.cpp
+    evaluation/goalie_position_test.cpp
+    evaluation/open_angles_test.cpp
+    evaluation/pass_path_test.cpp
+    evaluation/pass_sampler_test.cpp
+    evaluation/pass_test.cpp
+    evaluation/reach_test.cpp
+    evaluation/shot_test.cpp
+    evaluation/threat_test.cpp
+  LIBS susano_ai)
+target_include_directories(ai_evaluation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
