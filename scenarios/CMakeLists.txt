@@ -2,6 +2,7 @@
 # expectations and the benchmark).
 add_library(susano_scenarios
   observed_world.cpp
+  scripted/scripted_team.cpp
   scripted/chaser_controller.cpp
   scripted/controller_registry.cpp
   scripted/idle_controller.cpp

@@ -1,0 +1,345 @@
+#include "scenarios/scripted/scripted_team.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/geometry.h"
+
+namespace susano::scenarios {
+
+namespace {
+
+// The keeper stands this far [m] in front of its goal line.
+constexpr double kKeeperDepth = 0.15;
+// At kickoff the kicker waits this far [m] behind the ball, in its own half.
+constexpr double kKickoffWait = 0.3;
+// Field robots spread around the ball on an arc at STOP and free kicks [rad between robots].
+constexpr double kSpreadAngle = 0.5;
+// A slow ball [m/s] in our defense area is the keeper's to clear.
+constexpr double kKeeperClearSpeed = 0.5;
+
+}  // namespace
+
+RobotCommand velocity_command(std::uint32_t id, const GlobalVelocity& v) {
+  RobotCommand c;
+  c.id = id;
+  c.move = v;
+  return c;
+}
+
+ScriptedTeam::ScriptedTeam(TeamColor team, ScriptedTeamParams params)
+    : world_(team), params_(params) {}
+
+Eigen::Vector2d ScriptedTeam::waiting_spot(const Eigen::Vector2d& ball,
+                                           const Eigen::Vector2d& own_goal, int index) const {
+  // Spots alternate left and right of the line from the ball to our goal. Near a corner some of
+  // them lie outside the field: keep turning until one is inside and legal.
+  constexpr int kTries = 12;
+  const FieldGeometry& field = world_.field();
+  const double base = angle_of(own_goal - ball);
+  const double side = index % 2 ? 1.0 : -1.0;
+  for (int k = 0; k < kTries; ++k) {
+    const double angle = base + side * kSpreadAngle * ((index + 1) / 2 + k);
+    const Eigen::Vector2d spot = ball + params_.stop_distance * unit_vector(angle);
+    if (field.in_field(spot, -field.max_robot_radius) &&
+        !field.in_defense_area(1, spot, params_.defense_margin) &&
+        !field.in_defense_area(-1, spot, params_.defense_margin)) {
+      return spot;
+    }
+  }
+  // Nowhere round the ball: wait towards the middle of the field.
+  return ball + params_.stop_distance * (Eigen::Vector2d(0.0, 0.0) - ball).normalized();
+}
+
+Eigen::Vector2d ScriptedTeam::clear_of_placement(const SeenRobot& robot,
+                                                 Eigen::Vector2d target) const {
+  const auto& designated = world_.referee().designated_position();
+  if (!designated || !world_.ball()) return target;
+  // Stand off the line from the ball to the placement target (rules: 0.5 m), on the robot's side.
+  const Segment line{world_.ball()->position, *designated};
+  const double clearance = params_.stop_distance;
+  for (const Eigen::Vector2d& p : {target, robot.position}) {
+    const Eigen::Vector2d closest = line.closest_point(p);
+    const Eigen::Vector2d away = p - closest;
+    if (away.norm() >= clearance) {
+      if (&p == &target) return target;
+      continue;
+    }
+    const Eigen::Vector2d normal =
+        away.norm() > 1e-6 ? Eigen::Vector2d(away.normalized()) : perpendicular(line.direction());
+    return closest + normal * clearance;
+  }
+  return target;
+}
+
+RobotCommand ScriptedTeam::place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                                      const Eigen::Vector2d& target) const {
+  MotionLimits gentle = params_.motion;
+  gentle.max_speed = params_.placement_speed;
+  gentle.braking = params_.placement_braking;
+  RobotCommand c;
+  c.id = robot.id.id;
+  const Eigen::Vector2d to_target = target - ball;
+  if (to_target.norm() < params_.placement_done_distance) {
+    // Placed: let go and step back, as the rules want the placer clear of the ball.
+    const Eigen::Vector2d from_ball = (robot.position - ball).normalized();
+    c.move = move_to(robot, ball + from_ball * (kBallOnFront + params_.placement_clearance),
+                     angle_of(-from_ball), gentle);
+    return c;
+  }
+  // Push the ball ahead on the dribbler: the front pushes, so the grip is needed only to stop.
+  const Eigen::Vector2d direction = to_target.normalized();
+  const double heading = angle_of(direction);
+  const Eigen::Vector2d from_ball = robot.position - ball;
+  const double behind = -from_ball.dot(direction);
+  const double lateral = std::abs(cross(direction, from_ball));
+  const bool lined_up =
+      behind > 0.0 && behind < kBallOnFront + params_.placement_grab_tolerance &&
+      lateral < params_.lateral_tolerance &&
+      std::abs(normalize_angle(heading - robot.orientation)) < params_.alignment_tolerance;
+  c.dribbler_speed = params_.placement_dribbler_rpm;
+  const Eigen::Vector2d behind_ball = ball - direction * (kBallOnFront + params_.approach_distance);
+  const FieldGeometry& field = world_.field();
+  const bool room_behind =
+      std::abs(behind_ball.x()) < field.carpet_half_length() - field.max_robot_radius &&
+      std::abs(behind_ball.y()) < field.carpet_half_width() - field.max_robot_radius;
+  if (!room_behind) return pull_ball(robot, ball, target);
+  if (lined_up) {
+    c.move = move_to(robot, target - direction * kBallOnFront, heading, gentle);
+    return c;
+  }
+  // Get behind the ball, round it if on the wrong side, then close in slowly.
+  c.move = kick_ball_towards(robot, ball, target, 0.0).move;
+  MotionLimits approach = gentle;
+  if ((robot.position - ball).norm() > 2.0 * kBallOnFront) approach = params_.motion;
+  if (behind > 0.0 && lateral < params_.lateral_tolerance) {
+    c.move = move_to(robot, ball - direction * kBallOnFront, heading, gentle);
+  } else if (behind > kBallOnFront) {
+    c.move = move_to(robot, behind_ball, heading, approach);
+  }
+  return c;
+}
+
+RobotCommand ScriptedTeam::pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                                     const Eigen::Vector2d& target) const {
+  // No room behind the ball (against a wall): grab it facing it and back away with it, speeding
+  // up no harder than the dribbler's grip allows.
+  MotionLimits gentle = params_.motion;
+  gentle.max_speed = params_.placement_speed;
+  gentle.braking = params_.placement_braking;
+  RobotCommand c;
+  c.id = robot.id.id;
+  c.dribbler_speed = params_.placement_dribbler_rpm;
+  const Eigen::Vector2d to_ball = ball - robot.position;
+  const double heading_to_ball = angle_of(to_ball);
+  const bool on_front = to_ball.norm() < kBallOnFront + params_.placement_grab_tolerance &&
+                        std::abs(normalize_angle(heading_to_ball - robot.orientation)) <
+                            params_.alignment_tolerance * 2.0;
+  if (!on_front) {
+    c.move = move_to(robot, ball - to_ball.normalized() * kBallOnFront, heading_to_ball, gentle);
+    return c;
+  }
+  const Eigen::Vector2d heading = unit_vector(robot.orientation);
+  GlobalVelocity v = move_to(robot, target - heading * kBallOnFront, robot.orientation, gentle);
+  // The onboard controller would reach the new velocity at its full acceleration: ask for no more
+  // than one tick of the placement acceleration above the present speed.
+  const double allowed = robot.velocity.norm() + params_.placement_braking * params_.tick_interval;
+  const double wanted = std::hypot(v.x, v.y);
+  if (wanted > allowed && wanted > 0.0) {
+    v.x *= allowed / wanted;
+    v.y *= allowed / wanted;
+  }
+  c.move = v;
+  return c;
+}
+
+RobotCommand ScriptedTeam::hold_position(const SeenRobot& robot, Eigen::Vector2d target,
+                                         double speed) const {
+  MotionLimits limits = params_.motion;
+  limits.max_speed = std::min(limits.max_speed, speed);
+  target = inside_field(world_.field(), target, world_.field().max_robot_radius);
+  if (world_.ball() && world_.situation() != GameSituation::kRunning) {
+    // Outside running play the ball is out of bounds for everyone but the kicker.
+    target = route_around(robot.position, target, world_.ball()->position,
+                          params_.stop_distance - params_.route_margin);
+  }
+  const Eigen::Vector2d face = world_.ball() ? world_.ball()->position : world_.opponent_goal();
+  return velocity_command(robot.id.id,
+                          move_to(robot, target, angle_of(face - robot.position), limits));
+}
+
+RobotCommand ScriptedTeam::kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                                             const Eigen::Vector2d& aim, double speed,
+                                             double angle) const {
+  const Eigen::Vector2d direction = (aim - ball).normalized();
+  const double heading = angle_of(direction);
+  const Eigen::Vector2d from_ball = robot.position - ball;
+  const double behind = -from_ball.dot(direction);  // how far behind the ball along the kick line
+  const double lateral = std::abs(cross(direction, from_ball));
+  const double heading_error = std::abs(normalize_angle(heading - robot.orientation));
+
+  RobotCommand c;
+  c.id = robot.id.id;
+  if (behind > 0.0 && lateral < params_.lateral_tolerance &&
+      heading_error < params_.alignment_tolerance) {
+    // Lined up: drive through the ball with the kicker armed.
+    c.move = move_to(robot, ball + direction * kBallOnFront, heading, params_.motion);
+    c.kick_speed = speed;
+    c.kick_angle = angle;
+    return c;
+  }
+  Eigen::Vector2d target = ball - direction * (kBallOnFront + params_.approach_distance);
+  if (behind < kBallOnFront) {
+    // On the wrong side: go round the ball rather than through it.
+    const Eigen::Vector2d side = perpendicular(direction);
+    const double sign = cross(direction, from_ball) >= 0.0 ? 1.0 : -1.0;
+    target = ball + sign * side * (2.0 * kBallOnFront) - direction * kBallOnFront;
+  }
+  target = outside_defense_areas(world_.field(), target, params_.defense_margin);
+  c.move = move_to(robot, target, heading, params_.motion);
+  return c;
+}
+
+RobotCommand ScriptedTeam::keeper(const SeenRobot& robot) const {
+  const FieldGeometry& field = world_.field();
+  const int side = world_.own_side();
+  const Eigen::Vector2d goal = world_.own_goal();
+  Eigen::Vector2d target(goal.x() - side * kKeeperDepth, 0.0);
+  if (world_.ball()) {
+    const SeenBall& ball = *world_.ball();
+    const GameSituation s = world_.situation();
+    const bool play = s == GameSituation::kRunning || s == GameSituation::kOurFreeKick;
+    if (play && field.in_defense_area(side, ball.position) &&
+        ball.velocity.norm() < kKeeperClearSpeed) {
+      return kick_ball_towards(robot, ball.position, world_.opponent_goal(), params_.kick_speed);
+    }
+    target.y() = std::clamp(ball.position.y(), -field.goal_width / 2.0, field.goal_width / 2.0);
+  }
+  const double heading = side > 0 ? kPi : 0.0;
+  return velocity_command(robot.id.id, move_to(robot, target, heading, params_.motion));
+}
+
+void ScriptedTeam::tick(const Observation& observation, TeamCommand& command) {
+  world_.update(observation);
+  const GameSituation situation = world_.situation();
+  const std::uint32_t keeper_id = world_.referee().own_goalkeeper();
+  const auto& robots = world_.own_robots();
+  command.annotations.strategy = strategy();
+
+  if (situation == GameSituation::kHalt || situation == GameSituation::kTimeout || !world_.ball()) {
+    for (const SeenRobot& r : robots) command.robots.push_back(velocity_command(r.id.id, {}));
+    return;
+  }
+  const Eigen::Vector2d ball = world_.ball()->position;
+  const Eigen::Vector2d own_goal = world_.own_goal();
+  const int side = world_.own_side();
+
+  // The field robot closest to the ball takes kickoffs, free kicks and penalties.
+  const SeenRobot* closest = nullptr;
+  double closest_distance = std::numeric_limits<double>::infinity();
+  for (const SeenRobot& r : robots) {
+    if (r.id.id == keeper_id) continue;
+    const double d = (r.position - ball).norm();
+    if (d < closest_distance) {
+      closest_distance = d;
+      closest = &r;
+    }
+  }
+
+  if (situation == GameSituation::kRunning) {
+    field_robots_.clear();
+    for (const SeenRobot& r : robots) {
+      if (r.id.id != keeper_id) field_robots_.push_back(&r);
+    }
+    plan(field_robots_);
+  }
+
+  int spread_index = 0;
+  for (const SeenRobot& robot : robots) {
+    if (robot.id.id == keeper_id) {
+      command.robots.push_back(keeper(robot));
+      continue;
+    }
+    const bool taker = &robot == closest;
+    // A place around the ball on our side, each robot at its own angle, inside the field.
+    const Eigen::Vector2d waiting = waiting_spot(ball, own_goal, spread_index++);
+
+    switch (situation) {
+      case GameSituation::kRunning:
+        command.robots.push_back(play_robot(robot));
+        break;
+      case GameSituation::kOurKickoff:
+      case GameSituation::kOurFreeKick:
+      case GameSituation::kOurPenalty:
+        if (taker) {
+          command.robots.push_back(take_restart(robot));
+        } else {
+          command.robots.push_back(hold_position(robot, waiting, params_.motion.max_speed));
+        }
+        break;
+      case GameSituation::kOurKickoffPrepare:
+      case GameSituation::kTheirKickoffPrepare: {
+        // Own half, outside the centre circle; our taker waits just behind the ball.
+        Eigen::Vector2d spot = waiting;
+        if (taker && situation == GameSituation::kOurKickoffPrepare) {
+          spot = ball + Eigen::Vector2d(side * kKickoffWait, 0.0);
+        } else {
+          spot = away_from(ball, spot, world_.field().center_circle_radius + params_.stop_distance);
+          spot.x() = side * std::max(side * spot.x(), world_.field().max_robot_radius);
+        }
+        command.robots.push_back(hold_position(robot, spot, params_.motion.max_speed));
+        break;
+      }
+      case GameSituation::kOurPlacement:
+        if (taker && world_.referee().designated_position()) {
+          command.robots.push_back(
+              place_ball(robot, ball, *world_.referee().designated_position()));
+        } else {
+          command.robots.push_back(
+              hold_position(robot, clear_of_placement(robot, waiting), params_.stop_speed));
+        }
+        break;
+      case GameSituation::kTheirPlacement:
+        command.robots.push_back(
+            hold_position(robot, clear_of_placement(robot, waiting), params_.stop_speed));
+        break;
+      case GameSituation::kOurPenaltyPrepare:
+      case GameSituation::kTheirPenaltyPrepare:
+      case GameSituation::kTheirPenalty: {
+        // Everyone but the kicker 1 m behind the ball (rules), on our side of it.
+        Eigen::Vector2d spot = waiting;
+        if (taker && situation == GameSituation::kOurPenaltyPrepare) {
+          spot = ball + (own_goal - ball).normalized() * (kBallOnFront + params_.approach_distance);
+        } else {
+          spot.x() = ball.x() + side * 1.2;
+        }
+        command.robots.push_back(hold_position(robot, spot, params_.motion.max_speed));
+        break;
+      }
+      default:
+        // STOP, their kickoff or free kick, placements: keep away from the ball, slowly.
+        command.robots.push_back(hold_position(robot, waiting, params_.stop_speed));
+        break;
+    }
+  }
+}
+
+}  // namespace susano::scenarios
+
+namespace susano::scenarios {
+
+RobotCommand ScriptedTeam::take_restart(const SeenRobot& taker) {
+  return kick_ball_towards(taker, world_.ball()->position, world_.opponent_goal(),
+                           params_.kick_speed);
+}
+
+RobotCommand ScriptedTeam::go_to(const SeenRobot& robot, Eigen::Vector2d target,
+                                 double heading) const {
+  const FieldGeometry& field = world_.field();
+  target = inside_field(field, target, field.max_robot_radius);
+  target = outside_defense_areas(field, target, params_.defense_margin);
+  return velocity_command(robot.id.id, move_to(robot, target, heading, params_.motion));
+}
+
+}  // namespace susano::scenarios

@@ -1,0 +1,92 @@
+// What every scripted opponent shares: it obeys the referee (HALT, STOP speed and distance,
+// kickoff, free kick and penalty positions, ball placement) and keeps a keeper on its goal line.
+// A scripted team says only what its field robots do in running play and how it takes a restart.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/controller.h"
+#include "scenarios/observed_world.h"
+#include "scenarios/scripted/motion.h"
+
+namespace susano::scenarios {
+
+/// Distance [m] from a robot's centre to the centre of a ball on its front (0.075 + 0.0215).
+inline constexpr double kBallOnFront = 0.0965;
+
+struct ScriptedTeamParams {
+  double kick_speed = 5.0;            // [m/s] straight kick towards the goal (restarts, clears)
+  double approach_distance = 0.05;    // [m] gap behind the ball before the final approach
+  double alignment_tolerance = 0.08;  // [rad] heading error allowed for the final approach
+  double lateral_tolerance = 0.03;    // [m] offset from the kick line allowed for the approach
+  double stop_distance = 0.8;         // [m] from the ball during STOP (rules: 0.5 from the hull)
+  double route_margin = 0.1;          // [m] robots walk round the ball this much inside that
+  double stop_speed = 1.2;            // [m/s] during STOP (rules: 1.5)
+  double defense_margin = 0.15;       // [m] field robots keep this far out of defense areas
+  // Ball placement by the team: carried on the dribbler, gently (the grip holds about 3 m/s^2).
+  double placement_speed = 0.8;            // [m/s]
+  double placement_braking = 1.5;          // [m/s^2]
+  double placement_dribbler_rpm = 5000;    // [rpm]
+  double placement_grab_tolerance = 0.03;  // [m] beyond touching that still counts as on the front
+  double placement_done_distance = 0.05;   // [m] ball to target (rules: 0.15)
+  double placement_clearance = 0.15;       // [m] the placer backs off this far from the ball
+  double tick_interval = 0.015;            // [s] between controller ticks (3 x 5 ms)
+  MotionLimits motion;
+};
+
+class ScriptedTeam : public Controller {
+ public:
+  /// Updates the picture of the world, then commands every robot: the keeper by keeper(), the
+  /// field robots by the referee's situation, and in running play by play_robot().
+  void tick(const Observation& observation, TeamCommand& command) final;
+
+ protected:
+  ScriptedTeam(TeamColor team, ScriptedTeamParams params);
+
+  /// Called once per tick of running play before play_robot(), with the field robots (all own
+  /// robots but the keeper, ordered by id): room for assignments that span robots.
+  virtual void plan(std::span<const SeenRobot* const> field_robots) { (void)field_robots; }
+  /// One field robot's command in running play.
+  virtual RobotCommand play_robot(const SeenRobot& robot) = 0;
+  /// The taker's command at our kickoff, free kick or penalty (default: kick towards the goal).
+  virtual RobotCommand take_restart(const SeenRobot& taker);
+  /// The strategy name to annotate ("chaser", "wall", ...).
+  virtual std::string strategy() const { return name(); }
+
+  const ObservedWorld& world() const { return world_; }
+  const ScriptedTeamParams& team_params() const { return params_; }
+
+  /// Gets behind the ball on the line to `aim` and drives through it with the kicker armed at
+  /// `speed` [m/s] (3D) and `angle` [degree] above the ground (0: straight, 45: a chip).
+  RobotCommand kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                                 const Eigen::Vector2d& aim, double speed,
+                                 double angle = 0.0) const;
+  /// Goes to `target` facing `heading` [rad] in running play, outside both defense areas.
+  RobotCommand go_to(const SeenRobot& robot, Eigen::Vector2d target, double heading) const;
+  /// Goes to `target` [m] at most at `speed` [m/s] facing the ball, inside the field and, out of
+  /// running play, round the ball at the STOP distance.
+  RobotCommand hold_position(const SeenRobot& robot, Eigen::Vector2d target, double speed) const;
+  /// The keeper: on its goal line between the posts, level with the ball; it clears a slow ball in
+  /// its defense area.
+  RobotCommand keeper(const SeenRobot& robot) const;
+
+ private:
+  RobotCommand place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                          const Eigen::Vector2d& target) const;
+  RobotCommand pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
+                         const Eigen::Vector2d& target) const;
+  Eigen::Vector2d clear_of_placement(const SeenRobot& robot, Eigen::Vector2d target) const;
+  Eigen::Vector2d waiting_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& own_goal,
+                               int index) const;
+
+  ObservedWorld world_;
+  ScriptedTeamParams params_;
+  std::vector<const SeenRobot*> field_robots_;  // scratch, reused every tick
+};
+
+/// A velocity command for robot `id`.
+RobotCommand velocity_command(std::uint32_t id, const GlobalVelocity& v);
+
+}  // namespace susano::scenarios
