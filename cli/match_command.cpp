@@ -12,7 +12,7 @@
 #include "cli/command.h"
 #include "cli/match_rendering.h"
 #include "cli/parse_util.h"
-#include "scenarios/scripted/controller_registry.h"
+#include "scenarios/controller_registry.h"
 #include "sim/log_recorder.h"
 #include "sim/match.h"
 #include "sim/trace_recorder.h"
@@ -37,8 +37,74 @@ struct MatchOptions {
   std::string render_size = "1280x960";
   std::string ball_placement = "automatic";
   std::vector<std::string> realism_overrides;  // NAME=VALUE
+  std::vector<std::string> blue_settings;      // NAME=VALUE for the blue controller
+  std::vector<std::string> yellow_settings;    // NAME=VALUE for the yellow controller
   bool json = false;
+  bool list_controllers = false;
 };
+
+/// The controller `name` with its NAME=VALUE settings; throws CLI::ValidationError naming
+/// `flag` when a setting is wrong.
+std::unique_ptr<Controller> make_team(const std::string& name,
+                                      const std::vector<std::string>& settings, TeamColor team,
+                                      const std::string& flag) {
+  const scenarios::ControllerRegistry& registry = scenarios::default_controllers();
+  const scenarios::ControllerInfo* info = registry.find(name);
+  if (info == nullptr) {
+    throw CLI::ValidationError(
+        flag, "unknown controller '" + name + "' (controllers: " + registry.names() + ")");
+  }
+  std::vector<scenarios::ParamSetting> parsed;
+  for (const std::string& setting : settings) {
+    std::string error;
+    auto p = registry.parse_setting(*info, setting, error);
+    if (!p) throw CLI::ValidationError(flag, error);
+    parsed.push_back(std::move(*p));
+  }
+  try {
+    return registry.make(name, team, parsed);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError(flag, e.what());
+  }
+}
+
+std::string format_default(const scenarios::ParamValue& value) {
+  if (const double* d = std::get_if<double>(&value)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", *d);
+    return text;
+  }
+  if (const bool* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
+  return std::get<std::string>(value);
+}
+
+void list_controllers() {
+  const auto& registry = scenarios::default_controllers();
+  for (const scenarios::ControllerInfo& info : registry.controllers()) {
+    std::printf("%-10s %s\n", info.name.c_str(), info.summary.c_str());
+  }
+}
+
+void list_controller_params() {
+  // `--list-controllers --json`: everything a tool needs to offer the parameters.
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const scenarios::ControllerInfo& info : scenarios::default_controllers().controllers()) {
+    nlohmann::ordered_json c;
+    c["name"] = info.name;
+    c["summary"] = info.summary;
+    c["params"] = nlohmann::ordered_json::array();
+    for (const scenarios::ParamSpec& spec : info.params) {
+      nlohmann::ordered_json p;
+      p["name"] = spec.name;
+      p["kind"] = std::string(scenarios::to_string(spec.kind()));
+      p["default"] = format_default(spec.default_value);
+      p["description"] = spec.description;
+      c["params"].push_back(p);
+    }
+    j.push_back(c);
+  }
+  std::cout << j.dump(2) << "\n";
+}
 
 void print_summary(const sim::MatchSummary& s, const MatchOptions& o, double wall_seconds) {
   const double factor = wall_seconds > 0.0 ? s.sim_seconds / wall_seconds : 0.0;
@@ -77,6 +143,14 @@ void print_json(const sim::MatchSummary& s, const MatchOptions& o, double wall_s
 }
 
 int run_match(const MatchOptions& o) {
+  if (o.list_controllers) {
+    if (o.json) {
+      list_controller_params();
+    } else {
+      list_controllers();
+    }
+    return 0;
+  }
   const Division division = *division_from_string(o.division);
   sim::MatchConfig config = sim::MatchConfig::for_division(division);
   config.duration = o.duration;
@@ -92,8 +166,8 @@ int run_match(const MatchOptions& o) {
   config.referee.teams[1].name = o.yellow;
   config.referee.automatic_ball_placement = o.ball_placement == "automatic";
 
-  auto blue = scenarios::make_controller(o.blue, TeamColor::kBlue);
-  auto yellow = scenarios::make_controller(o.yellow, TeamColor::kYellow);
+  auto blue = make_team(o.blue, o.blue_settings, TeamColor::kBlue, "--blue-set");
+  auto yellow = make_team(o.yellow, o.yellow_settings, TeamColor::kYellow, "--yellow-set");
   std::optional<sim::Match> built;
   try {
     built.emplace(config, *blue, *yellow);
@@ -138,14 +212,16 @@ void add_match_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<MatchOptions>();
   CLI::App* sub = app.add_subcommand("match", "Play a match headless and print its summary");
   std::vector<std::string> controllers;
-  for (std::string_view name : scenarios::controller_names()) controllers.emplace_back(name);
+  for (const scenarios::ControllerInfo& info : scenarios::default_controllers().controllers()) {
+    controllers.push_back(info.name);
+  }
   sub->add_option("--division", o->division, "Field and team size: A or B")
       ->check(CLI::IsMember({"A", "B"}))
       ->capture_default_str();
-  sub->add_option("--blue", o->blue, "Controller of the blue team")
+  sub->add_option("--blue", o->blue, "Controller of the blue team (see --list-controllers)")
       ->check(CLI::IsMember(controllers))
       ->capture_default_str();
-  sub->add_option("--yellow", o->yellow, "Controller of the yellow team")
+  sub->add_option("--yellow", o->yellow, "Controller of the yellow team (see --list-controllers)")
       ->check(CLI::IsMember(controllers))
       ->capture_default_str();
   sub->add_option("--duration", o->duration, "Simulated time to play [s]")
@@ -182,6 +258,14 @@ void add_match_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   sub->add_option("--render-size", o->render_size, "Frame size WxH")->capture_default_str();
+  sub->add_option("--blue-set", o->blue_settings,
+                  "Set a parameter of the blue controller, NAME=VALUE (repeatable; see "
+                  "--list-controllers --json)");
+  sub->add_option("--yellow-set", o->yellow_settings,
+                  "Set a parameter of the yellow controller, NAME=VALUE (repeatable)");
+  sub->add_flag("--list-controllers", o->list_controllers,
+                "List the controllers --blue and --yellow accept, one line each (with --json: "
+                "their parameters too), and exit");
   sub->add_flag("--json", o->json, "Print the summary as one JSON object");
   sub->callback([o, &exit_code] { exit_code = run_match(*o); });
 }

@@ -1,12 +1,21 @@
-# susano_scenarios: scripted opponents (and, with later issues, scenario files, the runner,
-# expectations and the benchmark).
+# susano_scenarios: the controller registry and the scripted opponents, the play analysis
+# (passes, interceptions, shots, goals), scenario files, expectations and the runner.
 add_library(susano_scenarios
+  controller_registry.cpp
   observed_world.cpp
-  scripted/scripted_team.cpp
   scripted/chaser_controller.cpp
   scripted/controller_registry.cpp
   scripted/idle_controller.cpp
+  scripted/lanes.cpp
+  scripted/marker_controller.cpp
   scripted/motion.cpp
+  scripted/passer_controller.cpp
+  scripted/runner_controller.cpp
+  scripted/scripted_controllers.cpp
+  scripted/scripted_team.cpp
+  scripted/shooter_controller.cpp
+  scripted/skills.cpp
+  scripted/wall_controller.cpp
 )
 target_link_libraries(susano_scenarios
   PUBLIC susano_common

@@ -56,7 +56,9 @@ void ObservedWorld::update(const Observation& observation) {
   time_ = observation.time;
   if (observation.geometry && (observation.geometry_is_new || !field_from_packet_)) {
     try {
-      field_ = from_geometry_data(*observation.geometry).field;
+      const ReceivedGeometry received = from_geometry_data(*observation.geometry);
+      field_ = received.field;
+      if (received.ball_model) ball_model_ = BallModel(*received.ball_model);
       field_from_packet_ = true;
     } catch (const std::exception&) {
       // A bad geometry packet leaves the last good field in place.

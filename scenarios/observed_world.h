@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "common/ball_model.h"
 #include "common/field_geometry.h"
 #include "common/ids.h"
 #include "common/observation.h"
@@ -39,6 +40,8 @@ class ObservedWorld {
   double time() const { return time_; }
   TeamColor own_color() const { return own_color_; }
   const FieldGeometry& field() const { return field_; }
+  /// The ball model of the geometry packet (the default model until a packet carries one).
+  const BallModel& ball_model() const { return ball_model_; }
   const std::optional<SeenBall>& ball() const { return ball_; }
   /// Own and opponent robots, ordered by id.
   const std::vector<SeenRobot>& own_robots() const { return own_; }
@@ -71,6 +74,7 @@ class ObservedWorld {
   double time_ = 0.0;
   FieldGeometry field_ = FieldGeometry::division_b();
   bool field_from_packet_ = false;
+  BallModel ball_model_;
   std::optional<SeenBall> ball_;
   std::vector<SeenRobot> own_;
   std::vector<SeenRobot> opponents_;

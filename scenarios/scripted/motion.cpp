@@ -61,6 +61,31 @@ Eigen::Vector2d route_around(const Eigen::Vector2d& from, const Eigen::Vector2d&
   return obstacle + unit_vector(angle_of(offset) + step) * radius * kClearance;
 }
 
+Eigen::Vector2d route_around_in_field(const FieldGeometry& field, const Eigen::Vector2d& from,
+                                      const Eigen::Vector2d& to, const Eigen::Vector2d& obstacle,
+                                      double radius) {
+  // Turns of this size [rad], up to half a turn, find a way along the wall.
+  constexpr double kTurn = 0.4;
+  constexpr int kTurns = 8;
+  const auto on_carpet = [&](const Eigen::Vector2d& p) {
+    return std::abs(p.x()) < field.carpet_half_length() - field.max_robot_radius &&
+           std::abs(p.y()) < field.carpet_half_width() - field.max_robot_radius;
+  };
+  const Eigen::Vector2d waypoint = route_around(from, to, obstacle, radius);
+  if (on_carpet(waypoint)) return waypoint;
+  const Eigen::Vector2d offset = waypoint - obstacle;
+  // Turn towards the side of the target first.
+  const double towards =
+      normalize_angle(angle_of(to - obstacle) - angle_of(offset)) >= 0.0 ? 1.0 : -1.0;
+  for (int k = 1; k <= kTurns; ++k) {
+    for (const double sign : {towards, -towards}) {
+      const Eigen::Vector2d p = obstacle + rotate(offset, sign * kTurn * k);
+      if (on_carpet(p)) return p;
+    }
+  }
+  return waypoint;
+}
+
 Eigen::Vector2d inside_field(const FieldGeometry& field, Eigen::Vector2d target, double margin) {
   target.x() = std::clamp(target.x(), -field.half_length() + margin, field.half_length() - margin);
   target.y() = std::clamp(target.y(), -field.half_width() + margin, field.half_width() - margin);

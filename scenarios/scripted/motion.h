@@ -36,6 +36,13 @@ Eigen::Vector2d away_from(const Eigen::Vector2d& ball, const Eigen::Vector2d& ta
 Eigen::Vector2d route_around(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                              const Eigen::Vector2d& obstacle, double radius);
 
+/// As route_around, but never into a wall: a waypoint that would lie off the carpet (within a
+/// robot radius of the walls) is turned further round the obstacle, towards `to`, until it lies
+/// on it. A robot pinned between the ball and a wall so walks out along the wall.
+Eigen::Vector2d route_around_in_field(const FieldGeometry& field, const Eigen::Vector2d& from,
+                                      const Eigen::Vector2d& to, const Eigen::Vector2d& obstacle,
+                                      double radius);
+
 /// A target inside the field lines, `margin` [m] in from them.
 Eigen::Vector2d inside_field(const FieldGeometry& field, Eigen::Vector2d target, double margin);
 

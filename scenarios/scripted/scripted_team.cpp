@@ -161,8 +161,8 @@ RobotCommand ScriptedTeam::hold_position(const SeenRobot& robot, Eigen::Vector2d
   target = inside_field(world_.field(), target, world_.field().max_robot_radius);
   if (world_.ball() && world_.situation() != GameSituation::kRunning) {
     // Outside running play the ball is out of bounds for everyone but the kicker.
-    target = route_around(robot.position, target, world_.ball()->position,
-                          params_.stop_distance - params_.route_margin);
+    target = route_around_in_field(world_.field(), robot.position, target, world_.ball()->position,
+                                   params_.stop_distance - params_.route_margin);
   }
   const Eigen::Vector2d face = world_.ball() ? world_.ball()->position : world_.opponent_goal();
   return velocity_command(robot.id.id,
@@ -172,33 +172,13 @@ RobotCommand ScriptedTeam::hold_position(const SeenRobot& robot, Eigen::Vector2d
 RobotCommand ScriptedTeam::kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                              const Eigen::Vector2d& aim, double speed,
                                              double angle) const {
-  const Eigen::Vector2d direction = (aim - ball).normalized();
-  const double heading = angle_of(direction);
-  const Eigen::Vector2d from_ball = robot.position - ball;
-  const double behind = -from_ball.dot(direction);  // how far behind the ball along the kick line
-  const double lateral = std::abs(cross(direction, from_ball));
-  const double heading_error = std::abs(normalize_angle(heading - robot.orientation));
-
-  RobotCommand c;
-  c.id = robot.id.id;
-  if (behind > 0.0 && lateral < params_.lateral_tolerance &&
-      heading_error < params_.alignment_tolerance) {
-    // Lined up: drive through the ball with the kicker armed.
-    c.move = move_to(robot, ball + direction * kBallOnFront, heading, params_.motion);
-    c.kick_speed = speed;
-    c.kick_angle = angle;
-    return c;
-  }
-  Eigen::Vector2d target = ball - direction * (kBallOnFront + params_.approach_distance);
-  if (behind < kBallOnFront) {
-    // On the wrong side: go round the ball rather than through it.
-    const Eigen::Vector2d side = perpendicular(direction);
-    const double sign = cross(direction, from_ball) >= 0.0 ? 1.0 : -1.0;
-    target = ball + sign * side * (2.0 * kBallOnFront) - direction * kBallOnFront;
-  }
-  target = outside_defense_areas(world_.field(), target, params_.defense_margin);
-  c.move = move_to(robot, target, heading, params_.motion);
-  return c;
+  KickApproach approach;
+  approach.approach_distance = params_.approach_distance;
+  approach.alignment_tolerance = params_.alignment_tolerance;
+  approach.lateral_tolerance = params_.lateral_tolerance;
+  approach.motion = params_.motion;
+  approach.defense_margin = params_.defense_margin;
+  return scenarios::kick_ball_towards(world_.field(), robot, ball, aim, speed, angle, approach);
 }
 
 RobotCommand ScriptedTeam::keeper(const SeenRobot& robot) const {

@@ -10,11 +10,9 @@
 #include "common/controller.h"
 #include "scenarios/observed_world.h"
 #include "scenarios/scripted/motion.h"
+#include "scenarios/scripted/skills.h"
 
 namespace susano::scenarios {
-
-/// Distance [m] from a robot's centre to the centre of a ball on its front (0.075 + 0.0215).
-inline constexpr double kBallOnFront = 0.0965;
 
 struct ScriptedTeamParams {
   double kick_speed = 5.0;            // [m/s] straight kick towards the goal (restarts, clears)

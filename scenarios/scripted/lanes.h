@@ -1,0 +1,21 @@
+// How open a line of play is for a scripted team: the opponents' distance to a passing or shooting
+// lane, and the goal corner farthest from the opponent keeper.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "scenarios/observed_world.h"
+
+namespace susano::scenarios {
+
+/// The smallest distance [m] from any opponent centre to the segment `from`-`to`, ignoring
+/// opponents within `ignore_near_start` [m] of `from` (those that stand at the ball already);
+/// infinity when there is none.
+double lane_clearance(const ObservedWorld& world, const Eigen::Vector2d& from,
+                      const Eigen::Vector2d& to, double ignore_near_start = 0.0);
+
+/// Where to shoot at the opponent goal: `inset` [m] inside the post farther from the opponent
+/// robot nearest the goal centre (its keeper, most of the time).
+Eigen::Vector2d open_goal_corner(const ObservedWorld& world, double inset);
+
+}  // namespace susano::scenarios

@@ -1,0 +1,43 @@
+// `shooter`: the field robot nearest the ball takes it and shoots at the open goal corner once it
+// is within range, and pushes the ball ahead towards the goal before; the others wait for
+// rebounds in front of the opponent's defense area.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "scenarios/scripted/scripted_team.h"
+
+namespace susano::scenarios {
+
+struct ShooterParams {
+  ScriptedTeamParams team;
+  double shoot_range = 4.5;    // [m] from the opponent goal centre: shoot from closer than this
+  double shot_speed = 5.0;     // [m/s] kick speed of a shot (plus the robot's own speed)
+  double advance_speed = 2.0;  // [m/s] kick speed when pushing the ball ahead out of range
+  double aim_inset = 0.12;     // [m] aim this far inside the post
+  double rebound_depth = 1.6;  // [m] waiting robots stand this far from the opponent goal line
+};
+
+class ShooterController : public ScriptedTeam {
+ public:
+  explicit ShooterController(TeamColor team, ShooterParams params = {});
+
+  std::string name() const override { return "shooter"; }
+
+ protected:
+  void plan(std::span<const SeenRobot* const> field_robots) override;
+  RobotCommand play_robot(const SeenRobot& robot) override;
+  RobotCommand take_restart(const SeenRobot& taker) override;
+
+ private:
+  RobotCommand attack(const SeenRobot& robot) const;
+
+  ShooterParams params_;
+  static constexpr std::uint32_t kNobody = kMaxRobotId + 1;
+  std::uint32_t striker_ = kNobody;
+  std::array<int, kMaxRobotId + 1> slot_{};  // waiting position index per robot id
+  int waiting_ = 0;                          // robots waiting this tick
+};
+
+}  // namespace susano::scenarios
