@@ -1,6 +1,8 @@
 # susano_scenarios: the controller registry and the scripted opponents, the play analysis
 # (passes, interceptions, shots, goals), scenario files, expectations and the runner.
 add_library(susano_scenarios
+  analysis/match_play_input.cpp
+  analysis/play_analyzer.cpp
   controller_registry.cpp
   observed_world.cpp
   scripted/chaser_controller.cpp
@@ -18,5 +20,5 @@ add_library(susano_scenarios
   scripted/wall_controller.cpp
 )
 target_link_libraries(susano_scenarios
-  PUBLIC susano_common
+  PUBLIC susano_common susano_sim
   PRIVATE susano_warnings)
