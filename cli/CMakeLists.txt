@@ -7,6 +7,7 @@ add_executable(susano
   render_command.cpp
   parse_util.cpp
   planned_commands.cpp
+  scenario_command.cpp
 )
 target_include_directories(susano PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(susano PRIVATE susano_common susano_sim susano_scenarios susano_renderings CLI11::CLI11 nlohmann_json::nlohmann_json susano_warnings)

@@ -19,9 +19,6 @@ void add_planned(CLI::App& app, int& exit_code, const std::string& name, const s
 
 }  // namespace
 
-void add_scenario_command(CLI::App& app, int& exit_code) {
-  add_planned(app, exit_code, "scenario", "Run scenario files and judge their expectations");
-}
 void add_bench_command(CLI::App& app, int& exit_code) {
   add_planned(app, exit_code, "bench",
               "Play many seeded matches of the AI against scripted opponents");

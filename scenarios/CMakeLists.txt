@@ -4,6 +4,14 @@ add_library(susano_scenarios
   analysis/match_play_input.cpp
   analysis/play_analyzer.cpp
   controller_registry.cpp
+  expectations/expectation.cpp
+  expectations/expectation_checker.cpp
+  expectations/predicate.cpp
+  file/scenario_file.cpp
+  runner/batch_run.cpp
+  runner/junit_report.cpp
+  runner/scenario_run.cpp
+  scripts/robot_script.cpp
   observed_world.cpp
   scripted/chaser_controller.cpp
   scripted/controller_registry.cpp
@@ -19,6 +27,7 @@ add_library(susano_scenarios
   scripted/skills.cpp
   scripted/wall_controller.cpp
 )
+find_package(Threads REQUIRED)
 target_link_libraries(susano_scenarios
   PUBLIC susano_common susano_sim
-  PRIVATE susano_warnings)
+  PRIVATE susano_warnings Threads::Threads)

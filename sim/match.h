@@ -85,6 +85,15 @@ class Match {
   /// Observers must outlive the match; they are called in the order they were added.
   void add_observer(MatchObserver& observer) { observers_.push_back(&observer); }
 
+  /// Moves the ball or a robot (or puts one on or off the field) as the simulation protocol's
+  /// teleport does, e.g. to set a scenario's initial state before the first tick.
+  [[nodiscard]] SimResult teleport_ball(const BallTeleport& t) {
+    return simulator_.teleport_ball(t);
+  }
+  [[nodiscard]] SimResult teleport_robot(const RobotTeleport& t) {
+    return simulator_.teleport_robot(t);
+  }
+
   /// Plays one tick (steps_per_tick physics steps, referee, vision, controllers, observers).
   /// False once the match is over (duration reached or POST_GAME).
   bool tick();

@@ -28,6 +28,8 @@ set(SUSANO_PROTO_FILES
   grSim_Commands.proto
   grSim_Replacement.proto
   grSim_Robotstatus.proto
+  # Susano's own files: scenarios (documented in scenarios/README.md)
+  scenario.proto
 )
 
 add_library(susano_proto ${SUSANO_PROTO_FILES})
