@@ -149,6 +149,7 @@ void ObservedWorld::merge_robots(const std::vector<const SSL_DetectionFrame*>& f
     robot.id = {team, id};
     robot.position = s.position / s.count;
     robot.orientation = std::atan2(s.heading.y(), s.heading.x());
+    robot.last_seen = time_;
     const auto previous = std::find_if(robots.begin(), robots.end(),
                                        [&](const SeenRobot& r) { return r.id.id == id; });
     if (previous != robots.end() && dt > kMinVelocityInterval) {
@@ -156,6 +157,22 @@ void ObservedWorld::merge_robots(const std::vector<const SSL_DetectionFrame*>& f
                        (1.0 - kVelocitySmoothing) * previous->velocity;
     }
     merged.push_back(robot);
+  }
+  // Robots missed this tick but seen a moment ago stay, moved on at their velocity.
+  const std::size_t seen = merged.size();
+  for (const SeenRobot& r : robots) {
+    if (time_ - r.last_seen >= kKeepUnseen) continue;
+    const bool reported =
+        std::any_of(merged.begin(), merged.begin() + static_cast<std::ptrdiff_t>(seen),
+                    [&](const SeenRobot& m) { return m.id.id == r.id.id; });
+    if (reported) continue;
+    SeenRobot kept = r;
+    kept.position += r.velocity * std::max(dt, 0.0);
+    merged.push_back(kept);
+  }
+  if (merged.size() > seen) {
+    std::sort(merged.begin(), merged.end(),
+              [](const SeenRobot& a, const SeenRobot& b) { return a.id.id < b.id.id; });
   }
   robots.swap(merged);
 }

@@ -28,10 +28,15 @@ struct SeenRobot {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m]
   double orientation = 0.0;                            // [rad]
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
+  double last_seen = 0.0;  // [s] when a camera last reported it (earlier: position predicted)
 };
 
 class ObservedWorld {
  public:
+  /// A robot not reported for longer than this [s] is taken off the picture (vision misses a
+  /// detection now and then: 2% of frames in the realistic preset).
+  static constexpr double kKeepUnseen = 0.2;
+
   explicit ObservedWorld(TeamColor own_color) : own_color_(own_color), referee_(own_color) {}
 
   /// Takes this tick's observation: merges its frames, updates geometry and referee state.
@@ -43,7 +48,8 @@ class ObservedWorld {
   /// The ball model of the geometry packet (the default model until a packet carries one).
   const BallModel& ball_model() const { return ball_model_; }
   const std::optional<SeenBall>& ball() const { return ball_; }
-  /// Own and opponent robots, ordered by id.
+  /// Own and opponent robots, ordered by id. A robot the cameras missed for a moment (less than
+  /// kKeepUnseen) stays, moved on at its last velocity.
   const std::vector<SeenRobot>& own_robots() const { return own_; }
   const std::vector<SeenRobot>& opponents() const { return opponents_; }
   const RefereeSituationTracker& referee() const { return referee_; }

@@ -77,12 +77,26 @@ struct RobotSet {
 class EventPredicate : public Predicate {
  public:
   bool evaluate(const TickView& view) override {
+    seen_.reset();
     for (const PlayEvent& e : view.events) {
-      if (match(e)) return true;
+      if (match(e)) {
+        seen_ = e;
+        return true;
+      }
     }
     return false;
   }
   std::string explain(const TickView& view) const override {
+    if (seen_) {
+      std::string text = what() + ": " + robot_text(seen_->robot) +
+                         format(" at %.3f s", seen_->time) + ", ball at " +
+                         point_text(seen_->ball_position);
+      if (seen_->kick) {
+        text += " (kick by " + robot_text(seen_->kick->kicker) +
+                format(" at %.3f s", seen_->kick->time) + format(", %.2f m/s)", seen_->kick->speed);
+      }
+      return text;
+    }
     return "no " + what() + " at this tick" +
            (view.recent_play.empty() ? std::string(" (no kicks so far)")
                                      : " (so far: " + view.recent_play + ")");
@@ -91,6 +105,9 @@ class EventPredicate : public Predicate {
  protected:
   virtual bool match(const PlayEvent& e) const = 0;
   virtual std::string what() const = 0;
+
+ private:
+  std::optional<PlayEvent> seen_;
 };
 
 class PassCompletedPredicate : public EventPredicate {

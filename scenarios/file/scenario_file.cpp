@@ -377,6 +377,13 @@ class Checker {
     }
     if (r.has_designated_position()) point(n, "designated_position", r.designated_position());
     if (r.has_half_duration()) check_time(n, "half_duration", r.half_duration(), true);
+    if (r.has_half_time_duration()) {
+      check_time(n, "half_time_duration", r.half_time_duration(), true);
+    }
+    if (!r.game() && (r.has_half_duration() || r.has_half_time_duration() ||
+                      r.has_first_kickoff_team())) {
+      n.fail("game", "half_duration, half_time_duration and first_kickoff_team need `game: true`");
+    }
     if (r.has_first_kickoff_team() && !color_of(r.first_kickoff_team())) {
       n.fail("first_kickoff_team", "first_kickoff_team must be BLUE or YELLOW");
     }

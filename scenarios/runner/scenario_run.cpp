@@ -108,6 +108,7 @@ sim::MatchConfig match_config(const Scenario& scenario, const RunOptions& option
   if (r.has_autoref() && !r.autoref()) config.referee.disabled_game_events = all_game_event_types();
   if (game) {
     if (r.has_half_duration()) config.referee.half_duration = r.half_duration();
+    if (r.has_half_time_duration()) config.referee.half_time_duration = r.half_time_duration();
     if (r.has_first_kickoff_team()) {
       config.referee.first_kickoff_team = *color_of(r.first_kickoff_team());
     }

@@ -11,15 +11,51 @@ MarkerController::MarkerController(TeamColor team, MarkerParams params)
     : ScriptedTeam(team, params.team), params_(params) {}
 
 void MarkerController::plan(std::span<const SeenRobot* const> field_robots) {
+  const std::array<std::uint32_t, kMaxRobotId + 1> previous = marked_;
   marked_.fill(kNobody);
   ball_winner_ = kNobody;
   const FieldGeometry& field = world().field();
   const int their_side = -world().own_side();
+  const auto markable = [&](const SeenRobot& opponent) {
+    return !field.in_defense_area(their_side, opponent.position);
+  };
 
-  // Greedy assignment, closest pair first: deterministic, and nobody runs across the field
-  // while a nearer marker is free. Opponents in their own defense area (the keeper) are left.
+  // Every marker keeps its opponent while it can (swapping while two opponents cross would
+  // leave both unmarked for a moment).
   std::array<bool, kMaxRobotId + 1> taken{};
   std::array<bool, kMaxRobotId + 1> busy{};
+  for (const SeenRobot* own : field_robots) {
+    const std::uint32_t was = previous[own->id.id];
+    if (was == kNobody || taken[was]) continue;
+    for (const SeenRobot& opponent : world().opponents()) {
+      if (opponent.id.id != was || !markable(opponent)) continue;
+      busy[own->id.id] = true;
+      taken[was] = true;
+      marked_[own->id.id] = was;
+    }
+  }
+
+  // ... unless two markers would be much nearer to each other's opponents: then they swap.
+  const auto opponent_position = [&](std::uint32_t id) -> const Eigen::Vector2d* {
+    for (const SeenRobot& r : world().opponents()) {
+      if (r.id.id == id) return &r.position;
+    }
+    return nullptr;
+  };
+  for (const SeenRobot* a : field_robots) {
+    for (const SeenRobot* b : field_robots) {
+      if (a->id.id >= b->id.id || !busy[a->id.id] || !busy[b->id.id]) continue;
+      const Eigen::Vector2d* pa = opponent_position(marked_[a->id.id]);
+      const Eigen::Vector2d* pb = opponent_position(marked_[b->id.id]);
+      if (pa == nullptr || pb == nullptr) continue;
+      const double now = (a->position - *pa).norm() + (b->position - *pb).norm();
+      const double swapped = (a->position - *pb).norm() + (b->position - *pa).norm();
+      if (swapped + params_.swap_gain < now) std::swap(marked_[a->id.id], marked_[b->id.id]);
+    }
+  }
+
+  // The others: greedy, closest pair first (deterministic, and nobody runs across the field
+  // while a nearer marker is free). Opponents in their own defense area (the keeper) are left.
   while (true) {
     double best = std::numeric_limits<double>::infinity();
     const SeenRobot* best_own = nullptr;
@@ -27,9 +63,7 @@ void MarkerController::plan(std::span<const SeenRobot* const> field_robots) {
     for (const SeenRobot* own : field_robots) {
       if (busy[own->id.id]) continue;
       for (const SeenRobot& opponent : world().opponents()) {
-        if (taken[opponent.id.id] || field.in_defense_area(their_side, opponent.position)) {
-          continue;
-        }
+        if (taken[opponent.id.id] || !markable(opponent)) continue;
         const double d = (own->position - opponent.position).norm();
         if (d < best) {
           best = d;

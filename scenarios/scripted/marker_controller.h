@@ -15,6 +15,8 @@ struct MarkerParams {
   double lookahead = 0.2;  // [s] mark where the opponent will be after this long (linear)
   /// [m] a marker goes for the ball when it is this much nearer to it than any opponent
   double ball_margin = 0.2;
+  /// [m] two markers swap their opponents when that shortens their ways by more than this
+  double swap_gain = 0.5;
 };
 
 class MarkerController : public ScriptedTeam {

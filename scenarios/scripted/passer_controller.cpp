@@ -22,9 +22,15 @@ constexpr double kPassExtraTime = 1.0;
 // Opponents this close [m] to the ball stand at the kick point and do not block the lane.
 constexpr double kIgnoreAtBall = 0.15;
 // Forward progress [m] towards the opponent goal is worth this much lane clearance [m].
-constexpr double kProgressWeight = 0.1;
+constexpr double kProgressWeight = 0.5;
+// The last stretch [m] of a shot lane, in front of the goal, is the keeper's: it does not count.
+constexpr double kKeeperZone = 0.5;
 // Support robots spread over this fraction of the field width.
 constexpr double kSupportSpread = 0.8;
+// A holder waiting at a restart stands this far [m] behind the ball (not touching it).
+constexpr double kWaitBehind = 0.1;
+// Support spots are tried at these fractions of the support distance ahead of the ball.
+constexpr double kSupportDepths[] = {-0.5, 0.3, 0.7, 1.0};
 
 }  // namespace
 
@@ -39,6 +45,7 @@ const SeenRobot* PasserController::own_robot(std::uint32_t id) const {
 }
 
 void PasserController::plan(std::span<const SeenRobot* const> field_robots) {
+  in_restart_ = false;
   const SeenBall& ball = *world().ball();
   const double now = world().time();
   const SeenRobot* receiver = own_robot(receiver_);
@@ -53,6 +60,7 @@ void PasserController::plan(std::span<const SeenRobot* const> field_robots) {
     if (!pass_running_ && towards) {
       pass_running_ = true;
       pass_started_at_ = now;
+      holder_ = kNobody;  // the passer lets the ball go (a second touch would be a foul)
     }
   }
   if (pass_running_) {
@@ -79,12 +87,6 @@ void PasserController::plan(std::span<const SeenRobot* const> field_robots) {
       }
     }
   }
-  supporters_ = 0;
-  for (const SeenRobot* r : field_robots) {
-    if (r->id.id != holder_ && !(pass_running_ && r->id.id == receiver_)) {
-      slot_[r->id.id] = supporters_++;
-    }
-  }
 }
 
 std::uint32_t PasserController::choose_receiver(const SeenRobot& holder) const {
@@ -109,15 +111,17 @@ std::uint32_t PasserController::choose_receiver(const SeenRobot& holder) const {
   return best;
 }
 
-RobotCommand PasserController::play_ball(const SeenRobot& holder) {
+RobotCommand PasserController::play_ball(const SeenRobot& holder, bool may_wait) {
   const Eigen::Vector2d ball = world().ball()->position;
   const Eigen::Vector2d goal = world().opponent_goal();
   const double now = world().time();
 
   // Shoot when close and open.
+  // Open: no opponent near the lane but in front of the goal, where only the keeper stands.
   const Eigen::Vector2d aim = open_goal_corner(world(), params_.shot_clearance);
+  const Eigen::Vector2d lane_end = aim + (ball - aim).normalized() * kKeeperZone;
   if ((ball - goal).norm() < params_.shoot_range &&
-      lane_clearance(world(), ball, aim, kIgnoreAtBall) > params_.shot_clearance) {
+      lane_clearance(world(), ball, lane_end, kIgnoreAtBall) > params_.shot_clearance) {
     receiver_ = kNobody;
     return kick_ball_towards(holder, ball, aim, params_.shot_speed);
   }
@@ -133,6 +137,11 @@ RobotCommand PasserController::play_ball(const SeenRobot& holder) {
     receiver_chosen_at_ = now;
     receiver = own_robot(receiver_);
   }
+  if (receiver == nullptr && may_wait) {
+    // A restart with nobody open yet: wait behind the ball, facing the goal, for a lane.
+    const Eigen::Vector2d direction = (goal - ball).normalized();
+    return go_to(holder, ball - direction * (kBallOnFront + kWaitBehind), angle_of(direction));
+  }
   if (receiver == nullptr) {
     return kick_ball_towards(holder, ball, goal, team_params().kick_speed);
   }
@@ -144,20 +153,16 @@ RobotCommand PasserController::play_ball(const SeenRobot& holder) {
 
 RobotCommand PasserController::receive(const SeenRobot& robot) const {
   // Step onto the ball's path, face the ball, and let the dribbler absorb it.
-  const SeenBall& ball = *world().ball();
-  Eigen::Vector2d spot = robot.position;
-  if (ball.velocity.norm() > kPassEndSpeed) {
-    const Eigen::Vector2d direction = ball.velocity.normalized();
-    const double along = std::max(0.0, (robot.position - ball.position).dot(direction));
-    spot = ball.position + direction * along;
-  }
-  RobotCommand c = go_to(robot, spot, angle_of(ball.position - robot.position));
-  c.dribbler_speed = params_.receive_dribbler_rpm;
-  return c;
+  return receive_ball(robot, *world().ball(), team_params().motion, params_.receive_dribbler_rpm);
 }
 
 RobotCommand PasserController::play_robot(const SeenRobot& robot) {
   if (pass_running_ && robot.id.id == receiver_) return receive(robot);
+  if (robot.id.id == receiver_ && robot.id.id != holder_ &&
+      world().ball()->velocity.norm() > kPassDetectSpeed &&
+      (robot.position - world().ball()->position).dot(world().ball()->velocity) > 0.0) {
+    return receive(robot);  // a ball coming its way: take it, detected as a pass or not
+  }
   if (robot.id.id == receiver_ && robot.id.id != holder_) {
     // Chosen: wait where it is, facing the ball, until the pass comes.
     RobotCommand c =
@@ -167,25 +172,70 @@ RobotCommand PasserController::play_robot(const SeenRobot& robot) {
   }
   if (robot.id.id == holder_) {
     if (pass_running_) return receive(robot);
-    return play_ball(robot);
+    return play_ball(robot, false);
   }
-  // Support: spread over the field at the support distance from the ball, on the side towards
-  // the opponent goal, each robot in its own lane across the field.
+  const Eigen::Vector2d ball = world().ball()->position;
+  return go_to(robot, support_spot(robot), angle_of(ball - robot.position));
+}
+
+Eigen::Vector2d PasserController::support_spot(const SeenRobot& robot) const {
+  // Spread over the field at the support distance from the ball, on the side towards the
+  // opponent goal, each robot in its own lane across the field.
   const FieldGeometry& field = world().field();
   const Eigen::Vector2d ball = world().ball()->position;
   const int their_side = -world().own_side();
-  const double lanes = static_cast<double>(supporters_ + 1);
-  const double y = field.field_width * kSupportSpread * ((slot_[robot.id.id] + 1) / lanes - 0.5);
+  // Its lane: its rank by id among the supporters (everyone but the keeper and the holder).
+  const std::uint32_t keeper = world().referee().own_goalkeeper();
+  int rank = 0, supporters = 0;
+  for (const SeenRobot& r : world().own_robots()) {
+    if (r.id.id == keeper || r.id.id == holder_) continue;
+    rank += r.id.id < robot.id.id;
+    ++supporters;
+  }
+  const double lanes = static_cast<double>(supporters + 1);
+  const double y = field.field_width * kSupportSpread * ((rank + 1) / lanes - 0.5);
   const double x_room = field.half_length() - field.defense_area_depth;
-  const double x = std::clamp(ball.x() + their_side * params_.support_distance, -x_room, x_room);
-  Eigen::Vector2d spot(x, y);
-  spot = away_from(ball, spot, params_.min_pass);
-  return go_to(robot, spot, angle_of(ball - robot.position));
+  // The spot of the lane whose passing lane is the clearest.
+  Eigen::Vector2d best = ball;
+  double best_clearance = -std::numeric_limits<double>::infinity();
+  for (const double depth : kSupportDepths) {
+    const double x =
+        std::clamp(ball.x() + their_side * depth * params_.support_distance, -x_room, x_room);
+    const Eigen::Vector2d spot = away_from(ball, Eigen::Vector2d(x, y), params_.min_pass);
+    const double clearance =
+        std::min(lane_clearance(world(), ball, spot, kIgnoreAtBall), params_.max_pass);
+    const double score = clearance + kProgressWeight * depth * params_.support_distance;
+    if (score > best_clearance) {
+      best_clearance = score;
+      best = spot;
+    }
+  }
+  return best;
+}
+
+RobotCommand PasserController::support_restart(const SeenRobot& robot,
+                                               const Eigen::Vector2d& waiting) {
+  (void)waiting;
+  if (robot.id.id == receiver_ && world().ball()) {
+    // Chosen: wait where it is, facing the ball, until the pass comes.
+    RobotCommand c =
+        go_to(robot, robot.position, angle_of(world().ball()->position - robot.position));
+    c.dribbler_speed = params_.receive_dribbler_rpm;
+    return c;
+  }
+  // Offer a lane for the free kick: the support spots of running play, reached slowly enough
+  // to keep clear of the ball on the way (hold_position walks round it).
+  if (!world().ball()) return hold_position(robot, robot.position, team_params().stop_speed);
+  return hold_position(robot, support_spot(robot), team_params().motion.max_speed);
 }
 
 RobotCommand PasserController::take_restart(const SeenRobot& taker) {
-  holder_ = taker.id.id;
-  return play_ball(taker);
+  // A kickoff goes forward: every team mate stands in our half, behind the kicker.
+  if (world().situation() == GameSituation::kOurKickoff) return ScriptedTeam::take_restart(taker);
+  holder_ = taker.id.id;  // the others offer lanes round it
+  if (!in_restart_) restart_since_ = world().time();
+  in_restart_ = true;
+  return play_ball(taker, world().time() - restart_since_ < params_.restart_patience);
 }
 
 }  // namespace susano::scenarios

@@ -24,7 +24,8 @@ struct PasserParams {
   double max_pass_speed = 5.0;  // [m/s] passes are never kicked harder
   double decision_time = 1.0;   // [s] a chosen receiver is kept this long unless its lane closes
   double receive_dribbler_rpm = 3000;  // [rpm] the receiver's dribbler (absorbs the ball)
-  double support_distance = 1.8;       // [m] supporting robots stand this far from the ball
+  double support_distance = 1.8;       // [m] supporting robots stand up to this far ahead
+  double restart_patience = 2.0;       // [s] at a restart, wait this long for an open receiver
 };
 
 class PasserController : public ScriptedTeam {
@@ -37,25 +38,29 @@ class PasserController : public ScriptedTeam {
   void plan(std::span<const SeenRobot* const> field_robots) override;
   RobotCommand play_robot(const SeenRobot& robot) override;
   RobotCommand take_restart(const SeenRobot& taker) override;
+  RobotCommand support_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting) override;
 
  private:
   static constexpr std::uint32_t kNobody = kMaxRobotId + 1;
 
   /// The holder's command: a shot, a pass to the chosen receiver, or a kick ahead.
-  RobotCommand play_ball(const SeenRobot& holder);
+  /// With `may_wait`, a holder without a receiver waits rather than kicks ahead.
+  RobotCommand play_ball(const SeenRobot& holder, bool may_wait);
   /// The best receiver for a pass from the ball, or kNobody.
   std::uint32_t choose_receiver(const SeenRobot& holder) const;
   RobotCommand receive(const SeenRobot& robot) const;
+  /// A supporting robot's spot: ahead of the ball, in its own lane across the field.
+  Eigen::Vector2d support_spot(const SeenRobot& robot) const;
   const SeenRobot* own_robot(std::uint32_t id) const;
 
   PasserParams params_;
-  std::uint32_t holder_ = kNobody;           // the robot at the ball this tick
-  std::uint32_t receiver_ = kNobody;         // the chosen receiver of the next or running pass
-  double receiver_chosen_at_ = 0.0;          // [s]
-  bool pass_running_ = false;                // the ball is on its way to receiver_
-  double pass_started_at_ = 0.0;             // [s]
-  std::array<int, kMaxRobotId + 1> slot_{};  // support position index per robot id
-  int supporters_ = 0;
+  std::uint32_t holder_ = kNobody;    // the robot at the ball this tick
+  std::uint32_t receiver_ = kNobody;  // the chosen receiver of the next or running pass
+  double receiver_chosen_at_ = 0.0;   // [s]
+  bool pass_running_ = false;         // the ball is on its way to receiver_
+  double pass_started_at_ = 0.0;      // [s]
+  bool in_restart_ = false;           // the last tick was one of our restarts
+  double restart_since_ = 0.0;        // [s] when it began
 };
 
 }  // namespace susano::scenarios

@@ -120,7 +120,9 @@ void add_scripted_controllers(ControllerRegistry& registry) {
            [](PasserParams& p) -> double& { return p.receive_dribbler_rpm; },
            "dribbler speed of the receiver [rpm]", 0.0, kMaxRpm},
           {"support_distance", [](PasserParams& p) -> double& { return p.support_distance; },
-           "supporting robots stand this far ahead of the ball [m]", 0.0, kFieldScale},
+           "supporting robots stand up to this far ahead of the ball [m]", 0.0, kFieldScale},
+          {"restart_patience", [](PasserParams& p) -> double& { return p.restart_patience; },
+           "at a restart, wait this long for an open receiver [s]", 0.0, kLongTime},
       })));
 
   registry.add(entry<RunnerController, RunnerParams>(

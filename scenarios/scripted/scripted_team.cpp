@@ -12,6 +12,11 @@ namespace {
 
 // The keeper stands this far [m] in front of its goal line.
 constexpr double kKeeperDepth = 0.15;
+// At the opponent's penalty the keeper stands this far [m] in front of its goal line: on it, as
+// the rules want (within a robot radius).
+constexpr double kPenaltyKeeperDepth = 0.04;
+// At a penalty the other robots stand this far [m] behind the ball (rules: 1 m).
+constexpr double kPenaltyBehind = 1.2;
 // At kickoff the kicker waits this far [m] behind the ball, in its own half.
 constexpr double kKickoffWait = 0.3;
 // Field robots spread around the ball on an arc at STOP and free kicks [rad between robots].
@@ -75,50 +80,54 @@ Eigen::Vector2d ScriptedTeam::clear_of_placement(const SeenRobot& robot,
 
 RobotCommand ScriptedTeam::place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                       const Eigen::Vector2d& target) const {
+  // Below this speed [m/s] the placer stands, and may let go of a placed ball.
+  constexpr double kStill = 0.05;
   MotionLimits gentle = params_.motion;
   gentle.max_speed = params_.placement_speed;
   gentle.braking = params_.placement_braking;
-  RobotCommand c;
-  c.id = robot.id.id;
+  DribbleLimits dribble;
+  dribble.speed = params_.placement_speed;
+  dribble.acceleration = params_.placement_braking;
+  dribble.dribbler_rpm = params_.placement_dribbler_rpm;
+  dribble.hold_distance = params_.placement_grab_tolerance;
+  const bool holding = holds_ball(robot, ball, dribble);
   const Eigen::Vector2d to_target = target - ball;
-  if (to_target.norm() < params_.placement_done_distance) {
-    // Placed: let go and step back, as the rules want the placer clear of the ball.
+  if (to_target.norm() < params_.placement_done_distance &&
+      (!holding || robot.velocity.norm() < kStill)) {
+    // Placed and standing: let go and step back, as the rules want the placer clear of the ball.
+    RobotCommand c;
+    c.id = robot.id.id;
     const Eigen::Vector2d from_ball = (robot.position - ball).normalized();
     c.move = move_to(robot, ball + from_ball * (kBallOnFront + params_.placement_clearance),
                      angle_of(-from_ball), gentle);
     return c;
   }
-  // Push the ball ahead on the dribbler: the front pushes, so the grip is needed only to stop.
-  const Eigen::Vector2d direction = to_target.normalized();
-  const double heading = angle_of(direction);
-  const Eigen::Vector2d from_ball = robot.position - ball;
-  const double behind = -from_ball.dot(direction);
-  const double lateral = std::abs(cross(direction, from_ball));
-  const bool lined_up =
-      behind > 0.0 && behind < kBallOnFront + params_.placement_grab_tolerance &&
-      lateral < params_.lateral_tolerance &&
-      std::abs(normalize_angle(heading - robot.orientation)) < params_.alignment_tolerance;
-  c.dribbler_speed = params_.placement_dribbler_rpm;
-  const Eigen::Vector2d behind_ball = ball - direction * (kBallOnFront + params_.approach_distance);
+  if (holding) {
+    // Carry the ball: turn towards the target with it, then drive, ramping speed and turn rate
+    // within the dribbler's grip, and brake to a stop with the ball on the target.
+    const Eigen::Vector2d front_target = target;
+    return carry_ball(robot, front_target, last_command_[robot.id.id], params_.tick_interval,
+                      dribble);
+  }
   const FieldGeometry& field = world_.field();
+  const Eigen::Vector2d from_ball = robot.position - ball;
+  const Eigen::Vector2d behind_ball =
+      ball - to_target.normalized() * (kBallOnFront + params_.approach_distance);
   const bool room_behind =
       std::abs(behind_ball.x()) < field.carpet_half_length() - field.max_robot_radius &&
       std::abs(behind_ball.y()) < field.carpet_half_width() - field.max_robot_radius;
   if (!room_behind) return pull_ball(robot, ball, target);
-  if (lined_up) {
-    c.move = move_to(robot, target - direction * kBallOnFront, heading, gentle);
+  // Take the ball from the side away from the target when the robot is far, so that it turns
+  // little with it; from where it is when close.
+  if (from_ball.norm() > 2.0 * kBallOnFront + params_.approach_distance) {
+    RobotCommand c;
+    c.id = robot.id.id;
+    c.dribbler_speed = params_.placement_dribbler_rpm;
+    const Eigen::Vector2d way = route_around(robot.position, behind_ball, ball, 2.0 * kBallOnFront);
+    c.move = move_to(robot, way, angle_of(to_target), params_.motion);
     return c;
   }
-  // Get behind the ball, round it if on the wrong side, then close in slowly.
-  c.move = kick_ball_towards(robot, ball, target, 0.0).move;
-  MotionLimits approach = gentle;
-  if ((robot.position - ball).norm() > 2.0 * kBallOnFront) approach = params_.motion;
-  if (behind > 0.0 && lateral < params_.lateral_tolerance) {
-    c.move = move_to(robot, ball - direction * kBallOnFront, heading, gentle);
-  } else if (behind > kBallOnFront) {
-    c.move = move_to(robot, behind_ball, heading, approach);
-  }
-  return c;
+  return take_ball(robot, ball, gentle, dribble);
 }
 
 RobotCommand ScriptedTeam::pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
@@ -185,7 +194,10 @@ RobotCommand ScriptedTeam::keeper(const SeenRobot& robot) const {
   const FieldGeometry& field = world_.field();
   const int side = world_.own_side();
   const Eigen::Vector2d goal = world_.own_goal();
-  Eigen::Vector2d target(goal.x() - side * kKeeperDepth, 0.0);
+  const GameSituation situation = world_.situation();
+  const bool penalty =
+      situation == GameSituation::kTheirPenaltyPrepare || situation == GameSituation::kTheirPenalty;
+  Eigen::Vector2d target(goal.x() - side * (penalty ? kPenaltyKeeperDepth : kKeeperDepth), 0.0);
   if (world_.ball()) {
     const SeenBall& ball = *world_.ball();
     const GameSituation s = world_.situation();
@@ -202,6 +214,22 @@ RobotCommand ScriptedTeam::keeper(const SeenRobot& robot) const {
 
 void ScriptedTeam::tick(const Observation& observation, TeamCommand& command) {
   world_.update(observation);
+  targets_.fill(std::nullopt);
+  decide(command);
+  for (const RobotCommand& c : command.robots) {
+    if (c.id > kMaxRobotId) continue;
+    const auto* v = std::get_if<GlobalVelocity>(&c.move);
+    last_command_[c.id] = v != nullptr ? *v : GlobalVelocity{};
+    if (targets_[c.id]) {
+      RobotAnnotation note;
+      note.id = c.id;
+      note.target = targets_[c.id];
+      command.annotations.robots.push_back(note);
+    }
+  }
+}
+
+void ScriptedTeam::decide(TeamCommand& command) {
   const GameSituation situation = world_.situation();
   const std::uint32_t keeper_id = world_.referee().own_goalkeeper();
   const auto& robots = world_.own_robots();
@@ -254,6 +282,8 @@ void ScriptedTeam::tick(const Observation& observation, TeamCommand& command) {
       case GameSituation::kOurPenalty:
         if (taker) {
           command.robots.push_back(take_restart(robot));
+        } else if (situation == GameSituation::kOurFreeKick) {
+          command.robots.push_back(support_restart(robot, waiting));
         } else {
           command.robots.push_back(hold_position(robot, waiting, params_.motion.max_speed));
         }
@@ -277,22 +307,26 @@ void ScriptedTeam::tick(const Observation& observation, TeamCommand& command) {
               place_ball(robot, ball, *world_.referee().designated_position()));
         } else {
           command.robots.push_back(
-              hold_position(robot, clear_of_placement(robot, waiting), params_.stop_speed));
+              hold_position(robot, clear_of_placement(robot, robot.position), params_.stop_speed));
         }
         break;
       case GameSituation::kTheirPlacement:
+        // Stay out of the way: where the robot is, unless that is near the ball's way.
         command.robots.push_back(
-            hold_position(robot, clear_of_placement(robot, waiting), params_.stop_speed));
+            hold_position(robot, clear_of_placement(robot, robot.position), params_.stop_speed));
         break;
       case GameSituation::kOurPenaltyPrepare:
       case GameSituation::kTheirPenaltyPrepare:
       case GameSituation::kTheirPenalty: {
-        // Everyone but the kicker 1 m behind the ball (rules), on our side of it.
+        // Everyone but the kicker and the keeper 1 m behind the ball (rules 5.3.5): on the side
+        // of it away from the goal under attack, whichever team they are.
+        const bool ours = situation == GameSituation::kOurPenaltyPrepare;
+        const int attacked_side = ours ? -side : side;
         Eigen::Vector2d spot = waiting;
-        if (taker && situation == GameSituation::kOurPenaltyPrepare) {
+        if (taker && ours) {
           spot = ball + (own_goal - ball).normalized() * (kBallOnFront + params_.approach_distance);
         } else {
-          spot.x() = ball.x() + side * 1.2;
+          spot.x() = ball.x() - attacked_side * kPenaltyBehind;
         }
         command.robots.push_back(hold_position(robot, spot, params_.motion.max_speed));
         break;
@@ -314,11 +348,16 @@ RobotCommand ScriptedTeam::take_restart(const SeenRobot& taker) {
                            params_.kick_speed);
 }
 
+RobotCommand ScriptedTeam::support_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting) {
+  return hold_position(robot, waiting, params_.motion.max_speed);
+}
+
 RobotCommand ScriptedTeam::go_to(const SeenRobot& robot, Eigen::Vector2d target,
                                  double heading) const {
   const FieldGeometry& field = world_.field();
   target = inside_field(field, target, field.max_robot_radius);
   target = outside_defense_areas(field, target, params_.defense_margin);
+  if (robot.id.id <= kMaxRobotId) targets_[robot.id.id] = target;
   return velocity_command(robot.id.id, move_to(robot, target, heading, params_.motion));
 }
 

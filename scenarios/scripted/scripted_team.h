@@ -3,6 +3,8 @@
 // A scripted team says only what its field robots do in running play and how it takes a restart.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,6 +52,9 @@ class ScriptedTeam : public Controller {
   virtual RobotCommand play_robot(const SeenRobot& robot) = 0;
   /// The taker's command at our kickoff, free kick or penalty (default: kick towards the goal).
   virtual RobotCommand take_restart(const SeenRobot& taker);
+  /// Where a robot that does not take our free kick waits for it (default: `waiting`, a spot
+  /// round the ball on our side).
+  virtual RobotCommand support_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting);
   /// The strategy name to annotate ("chaser", "wall", ...).
   virtual std::string strategy() const { return name(); }
 
@@ -71,6 +76,7 @@ class ScriptedTeam : public Controller {
   RobotCommand keeper(const SeenRobot& robot) const;
 
  private:
+  void decide(TeamCommand& command);
   RobotCommand place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
                           const Eigen::Vector2d& target) const;
   RobotCommand pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
@@ -81,7 +87,10 @@ class ScriptedTeam : public Controller {
 
   ObservedWorld world_;
   ScriptedTeamParams params_;
-  std::vector<const SeenRobot*> field_robots_;  // scratch, reused every tick
+  std::vector<const SeenRobot*> field_robots_;                  // scratch, reused every tick
+  std::array<GlobalVelocity, kMaxRobotId + 1> last_command_{};  // per robot id, last tick
+  /// Where go_to sent each robot this tick, for the annotations (mutable: go_to is a query).
+  mutable std::array<std::optional<Eigen::Vector2d>, kMaxRobotId + 1> targets_{};
 };
 
 /// A velocity command for robot `id`.

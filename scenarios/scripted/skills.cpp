@@ -15,6 +15,21 @@ constexpr double kMovingBall = 0.25;
 constexpr double kFinalApproach = 0.15;
 // [m/s] onto the ball, so that it is not pushed away.
 constexpr double kGentleApproachSpeed = 0.4;
+// A straight kick is never softened below this fraction of the speed asked for.
+constexpr double kMinKickFraction = 0.5;
+// The kicker is armed this far [m] beyond the approach point, within this many times the
+// line-up tolerances.
+constexpr double kArmedMargin = 0.05;
+constexpr double kArmedFactor = 2.0;
+// A pass closer than this [m] to the receiver's centre is about to arrive: the receiver gives way
+// with it at this fraction of the ball's velocity, and closes its offset from the ball's line
+// in this time [s].
+constexpr double kCushionDistance = 0.35;
+constexpr double kCushionFactor = 0.3;
+constexpr double kCushionTime = 0.2;
+// [m] beyond the front's distance that a robot lining up for a kick keeps from the ball: more
+// than the hull's radius (0.09 + 0.0215 for the ball).
+constexpr double kBallClearance = 0.04;
 
 }  // namespace
 
@@ -28,6 +43,11 @@ RobotCommand kick_ball_towards(const FieldGeometry& field, const SeenRobot& robo
   const double lateral = std::abs(cross(direction, from_ball));
   const double heading_error = std::abs(normalize_angle(heading - robot.orientation));
 
+  // The robot's own speed towards the ball adds to a straight kick's: kick that much softer.
+  if (angle <= 0.0) {
+    const double own = std::max(0.0, robot.velocity.dot(direction));
+    speed = std::max(kMinKickFraction * speed, speed - own);
+  }
   RobotCommand c;
   c.id = robot.id.id;
   if (behind > 0.0 && lateral < approach.lateral_tolerance &&
@@ -45,9 +65,20 @@ RobotCommand kick_ball_towards(const FieldGeometry& field, const SeenRobot& robo
     const double sign = cross(direction, from_ball) >= 0.0 ? 1.0 : -1.0;
     target = ball + sign * side * (2.0 * kBallOnFront) - direction * kBallOnFront;
   }
-  if (approach.defense_margin)
+  if (approach.defense_margin) {
     target = outside_defense_areas(field, target, *approach.defense_margin);
+  }
+  // On the way there, keep the hull off the ball: touching it at a restart puts it in play.
+  target = route_around(robot.position, target, ball, kBallOnFront + kBallClearance);
   c.move = move_to(robot, target, heading, approach.motion);
+  // Near the ball and roughly lined up, the kicker is armed anyway: a robot that flips between
+  // lined up and not as it closes in must kick the ball, not push it.
+  if (behind > 0.0 && behind < kBallOnFront + approach.approach_distance + kArmedMargin &&
+      lateral < kArmedFactor * approach.lateral_tolerance &&
+      heading_error < kArmedFactor * approach.alignment_tolerance) {
+    c.kick_speed = speed;
+    c.kick_angle = angle;
+  }
   return c;
 }
 
@@ -113,14 +144,24 @@ RobotCommand receive_ball(const SeenRobot& robot, const SeenBall& ball, const Mo
   c.id = robot.id.id;
   c.dribbler_speed = dribbler_rpm;
   Eigen::Vector2d spot = ball.position;
+  const double heading = angle_of(ball.position - robot.position);
   if (ball.velocity.norm() > kMovingBall) {
     const Eigen::Vector2d direction = ball.velocity.normalized();
     const double along = std::max(0.0, (robot.position - ball.position).dot(direction));
     spot = ball.position + direction * along;
+    const Eigen::Vector2d to_robot = robot.position - ball.position;
+    if (to_robot.norm() < kCushionDistance && to_robot.dot(ball.velocity) > 0.0) {
+      // The ball is about to arrive: give way with it, so that the dribbler damps it rather than
+      // the front bouncing it off, and keep the front on its line.
+      const Eigen::Vector2d onto_line = spot - robot.position;
+      const Eigen::Vector2d v = ball.velocity * kCushionFactor + onto_line / kCushionTime;
+      c.move = GlobalVelocity{v.x(), v.y(), move_to(robot, spot, heading, motion).angular};
+      return c;
+    }
   } else {
     spot = ball.position - (ball.position - robot.position).normalized() * kBallOnFront;
   }
-  c.move = move_to(robot, spot, angle_of(ball.position - robot.position), motion);
+  c.move = move_to(robot, spot, heading, motion);
   return c;
 }
 

@@ -13,6 +13,8 @@ namespace {
 constexpr double kAtBall = 0.03;
 // ... and the ball this far [m] beyond the front afterwards.
 constexpr double kClearOfRobot = 0.05;
+// A ball that leaves the robot at this fraction of the kick speed was kicked, not pushed.
+constexpr double kKickedFraction = 0.5;
 // A straight kick with no speed given goes at this speed [m/s].
 constexpr double kDefaultKickSpeed = 4.0;
 // A dribbled ball this close [m] to the target has arrived.
@@ -154,8 +156,10 @@ RobotCommand ScriptController::act(const SeenRobot& robot, const ScriptAction& a
       if (to_ball < kBallOnFront + kAtBall) progress.touched_ball = true;
       c = kick_ball_towards(world_.field(), robot, ball->position, kick->target, speed,
                             kick->chip_angle, params_.approach);
+      // Kicked, not pushed: the ball leaves at a good part of the kick's speed.
+      const double leaving = std::max(params_.kicked_speed, kKickedFraction * speed);
       progress.done = progress.touched_ball && to_ball > kBallOnFront + kClearOfRobot &&
-                      ball->velocity.norm() > params_.kicked_speed;
+                      ball->velocity.norm() > leaving;
     }
     if (progress.done) hold(robot.position, robot.orientation);
   } else if (const auto* dribble = std::get_if<DribbleAction>(&action.kind)) {

@@ -4,3 +4,15 @@ susano_add_test(NAME scenarios_tests
   SOURCES
     scripted_opponents_test.cpp
   LIBS susano_scenarios)
+
+# Every scenario file shipped under scenarios/ is a ctest test of its own, run at three seeds.
+# Expected-to-fail scenarios pass the test while they fail (the runner reports them apart).
+file(GLOB_RECURSE SUSANO_SCENARIO_FILES CONFIGURE_DEPENDS
+  RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenarios/*.scenario)
+foreach(scenario ${SUSANO_SCENARIO_FILES})
+  string(REGEX REPLACE "^scenarios/(.*)\\.scenario$" "\\1" scenario_name ${scenario})
+  add_test(NAME scenario.${scenario_name}
+    COMMAND $<TARGET_FILE:susano> scenario run ${scenario} --seeds 3
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.${scenario_name} PROPERTIES TIMEOUT 300 LABELS scenario)
+endforeach()
