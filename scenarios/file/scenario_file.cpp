@@ -112,7 +112,8 @@ class Node {
     const pb::FieldDescriptor* f = descriptor(field);
     FileLocation l = where_;
     if (tree_ != nullptr) {
-      const auto loc = tree_->GetLocation(f, f->is_repeated() ? index : -1);
+      // A repeated field without an index points at its first value.
+      const auto loc = tree_->GetLocation(f, f->is_repeated() ? std::max(index, 0) : -1);
       if (loc.line >= 0) {
         l.line = loc.line + 1;
         l.column = loc.column + 1;
@@ -128,7 +129,8 @@ class Node {
     const pb::Message& m =
         f->is_repeated() ? r->GetRepeatedMessage(*message_, f, index) : r->GetMessage(*message_, f);
     const pb::TextFormat::ParseInfoTree* nested =
-        tree_ != nullptr ? tree_->GetTreeForNested(f, f->is_repeated() ? index : -1) : nullptr;
+        tree_ != nullptr ? tree_->GetTreeForNested(f, f->is_repeated() ? std::max(index, 0) : -1)
+                         : nullptr;
     return Node(m, nested, at(field, index));
   }
 

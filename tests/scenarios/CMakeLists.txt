@@ -1,9 +1,21 @@
 # Tests of scenarios/: the controller registry and the scripted opponents, the play analysis,
-# scenario files, expectations and the runner.
+# scenario files, expectations and the runner; and `susano scenario` as a program.
 susano_add_test(NAME scenarios_tests
   SOURCES
+    controller_registry_test.cpp
+    play_analyzer_test.cpp
+    scenario_file_test.cpp
+    scenario_run_test.cpp
     scripted_opponents_test.cpp
   LIBS susano_scenarios)
+
+susano_add_test(NAME scenario_command_tests
+  SOURCES
+    ${PROJECT_SOURCE_DIR}/tests/cli/susano_process.cpp
+    scenario_command_test.cpp
+  LIBS susano_common nlohmann_json::nlohmann_json)
+target_compile_definitions(scenario_command_tests PRIVATE SUSANO_EXECUTABLE="$<TARGET_FILE:susano>")
+add_dependencies(scenario_command_tests susano)
 
 # Every scenario file shipped under scenarios/ is a ctest test of its own, run at three seeds.
 # Expected-to-fail scenarios pass the test while they fail (the runner reports them apart).
