@@ -626,8 +626,14 @@ class CommandRulePredicate : public Predicate {
 
   bool evaluate(const TickView& view) override {
     problem_.clear();
+    // The referee placing the ball (it jumps) starts the grace again: nobody can be blamed for
+    // a ball put down next to it.
+    const Eigen::Vector2d ball = view.tick.simulator.ball().position;
+    if (last_ball_ && (ball - *last_ball_).norm() > kBallJump) placed_at_ = view.tick.time;
+    last_ball_ = ball;
     if (view.tick.referee.command() != command_) return true;
-    if (view.tick.time - view.command_since < grace_) return true;
+    const double since = std::max(view.command_since, placed_at_.value_or(view.command_since));
+    if (view.tick.time - since < grace_) return true;
     for (const sim::RobotState& r : view.tick.simulator.robots()) {
       if (team_ && r.id.team != *team_) continue;
       problem_ = check(view, r);
@@ -651,10 +657,15 @@ class CommandRulePredicate : public Predicate {
   virtual std::string check(const TickView& view, const sim::RobotState& r) const = 0;
 
  private:
+  /// [m] farther than a ball can roll in a tick (15 m/s for 15 ms): it was placed.
+  static constexpr double kBallJump = 0.25;
+
   std::optional<TeamColor> team_;
   double grace_;
   Referee_Command command_;
   std::string problem_;
+  std::optional<Eigen::Vector2d> last_ball_;
+  std::optional<double> placed_at_;  // [s] when the ball was last placed by the referee
 };
 
 class StopRulesPredicate : public CommandRulePredicate {
