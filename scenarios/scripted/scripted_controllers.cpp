@@ -93,6 +93,9 @@ void add_scripted_controllers(ControllerRegistry& registry) {
            "mark where the opponent will be after this long [s]", 0.0, kLongTime},
           {"ball_margin", [](MarkerParams& p) -> double& { return p.ball_margin; },
            "go for the ball when this much nearer to it than any opponent [m]", 0.0, kFieldScale},
+          {"swap_gain", [](MarkerParams& p) -> double& { return p.swap_gain; },
+           "two markers swap opponents when that shortens their ways by this much [m]", 0.0,
+           kFieldScale},
       })));
 
   registry.add(entry<PasserController, PasserParams>(
