@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "common/ball_model.h"
 #include "common/field_geometry.h"
 #include "common/ids.h"
 #include "common/observation.h"
@@ -27,10 +28,15 @@ struct SeenRobot {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m]
   double orientation = 0.0;                            // [rad]
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
+  double last_seen = 0.0;  // [s] when a camera last reported it (earlier: position predicted)
 };
 
 class ObservedWorld {
  public:
+  /// A robot not reported for longer than this [s] is taken off the picture (vision misses a
+  /// detection now and then: 2% of frames in the realistic preset).
+  static constexpr double kKeepUnseen = 0.2;
+
   explicit ObservedWorld(TeamColor own_color) : own_color_(own_color), referee_(own_color) {}
 
   /// Takes this tick's observation: merges its frames, updates geometry and referee state.
@@ -39,8 +45,11 @@ class ObservedWorld {
   double time() const { return time_; }
   TeamColor own_color() const { return own_color_; }
   const FieldGeometry& field() const { return field_; }
+  /// The ball model of the geometry packet (the default model until a packet carries one).
+  const BallModel& ball_model() const { return ball_model_; }
   const std::optional<SeenBall>& ball() const { return ball_; }
-  /// Own and opponent robots, ordered by id.
+  /// Own and opponent robots, ordered by id. A robot the cameras missed for a moment (less than
+  /// kKeepUnseen) stays, moved on at its last velocity.
   const std::vector<SeenRobot>& own_robots() const { return own_; }
   const std::vector<SeenRobot>& opponents() const { return opponents_; }
   const RefereeSituationTracker& referee() const { return referee_; }
@@ -71,6 +80,7 @@ class ObservedWorld {
   double time_ = 0.0;
   FieldGeometry field_ = FieldGeometry::division_b();
   bool field_from_packet_ = false;
+  BallModel ball_model_;
   std::optional<SeenBall> ball_;
   std::vector<SeenRobot> own_;
   std::vector<SeenRobot> opponents_;

@@ -61,4 +61,28 @@ Eigen::Vector2d route_around(const Eigen::Vector2d& from, const Eigen::Vector2d&
   return obstacle + unit_vector(angle_of(offset) + step) * radius * kClearance;
 }
 
+Eigen::Vector2d route_around_in_field(const FieldGeometry& field, const Eigen::Vector2d& from,
+                                      const Eigen::Vector2d& to, const Eigen::Vector2d& obstacle,
+                                      double radius) {
+  // Turns of this size [rad], up to half a turn, find a way along the wall.
+  constexpr double kTurn = 0.4;
+  constexpr int kTurns = 8;
+  const auto on_carpet = [&](const Eigen::Vector2d& p) {
+    return field.playing_area().contains(p, -field.max_robot_radius);
+  };
+  const Eigen::Vector2d waypoint = route_around(from, to, obstacle, radius);
+  if (on_carpet(waypoint)) return waypoint;
+  const Eigen::Vector2d offset = waypoint - obstacle;
+  // Turn towards the side of the target first.
+  const double towards =
+      normalize_angle(angle_of(to - obstacle) - angle_of(offset)) >= 0.0 ? 1.0 : -1.0;
+  for (int k = 1; k <= kTurns; ++k) {
+    for (const double sign : {towards, -towards}) {
+      const Eigen::Vector2d p = obstacle + rotate(offset, sign * kTurn * k);
+      if (on_carpet(p)) return p;
+    }
+  }
+  return waypoint;
+}
+
 }  // namespace susano::scenarios
