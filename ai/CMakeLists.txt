@@ -24,6 +24,11 @@ add_library(susano_ai
   navigation/robot_model.cpp
   navigation/trajectory_1d.cpp
   navigation/trajectory_2d.cpp
+  plays/ball_contact.cpp
+  plays/dribble_play.cpp
+  plays/kick_play.cpp
+  plays/move_play.cpp
+  plays/trap_play.cpp
   possession.cpp
   roles/hungarian.cpp
   roles/role_assignment.cpp

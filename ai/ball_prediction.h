@@ -73,6 +73,8 @@ class BallTrajectory {
   double speed() const { return speed_; }
   /// The phase the ball is in now (after the hint's corrections).
   BallPhase phase() const { return phase_; }
+  /// The model the trajectory follows.
+  const BallModel& model() const { return *model_; }
 
  private:
   const BallModel* model_;

@@ -3,6 +3,9 @@
 // robot's RobotDribblerSpecs envelope), stop with the ball on the point, let go and back away.
 #pragma once
 
+#include <optional>
+
+#include "ai/navigation/motion_control.h"
 #include "ai/plays/play_command.h"
 #include "ai/plays/play_context.h"
 
@@ -17,6 +20,31 @@ struct DribblePlayParams {
   double max_speed = 1.0;          // [m/s] with the ball
   double placed_tolerance = 0.05;  // [m] ball from the point at which it counts as placed
   double release_distance = 0.15;  // [m] backed away from the ball after placing (rules: 0.05)
+  /// [rad/s] the heading turns towards the final orientation at most this fast with the ball
+  /// (well inside the envelope's 7.2 rad/s on the spot and its bound on an arc at max_speed).
+  double max_turn_rate = 1.0;
+  /// [m/s] the ball and the robot slower than this count as at rest (placed).
+  double settle_speed = 0.05;
+  /// [m] the robot lines up this far beyond its front behind the ball before taking it ...
+  double grab_standoff = 0.05;
+  double grab_speed = 0.3;               // [m/s] ... and then drives onto it at most this fast
+  double grab_depth = 0.01;              // [m] aiming its front this far into the ball
+  double grab_lateral_tolerance = 0.02;  // [m] of the robot from the line to the ball
+  double grab_heading_tolerance = 0.1;   // [rad]
+  /// Ticks in a row the ball must be on (off) the dribbler before it counts as taken (lost).
+  int grab_ticks = 3;
+  int lost_ticks = 10;
+  /// [m] a ball closer than this to a wall is first pulled out backwards, without turning,
+  /// until it is this far from the walls: a robot needs its radius (0.09) plus room to turn.
+  double wall_clearance = 0.25;
+  /// [s] the dribbler stops this long before the robot backs away.
+  double release_wait = 0.1;
+  double release_speed = 0.3;  // [m/s] backing away
+  /// [m/s] a ball faster than this, not on the dribbler, is lost (kFailed).
+  double lost_ball_speed = 1.0;
+  /// [m/s] the navigation plans a speed cap this much lower (MotionControlParams'
+  /// speed_cap_margin): the caps the play asks for add it back.
+  double speed_cap_margin = MotionControlParams{}.speed_cap_margin;
 };
 
 /// Dribble for one robot.
@@ -30,11 +58,31 @@ class DribblePlay {
   PlayCommand update(const PlayContext& context, const Vec2& point, double orientation);
   PlayStatus status() const { return status_; }
   void reset();
+  const DribblePlayParams& params() const { return params_; }
+  /// True while the play carries the ball (after grabbing it, before letting go).
+  bool carrying() const { return phase_ == Phase::kCarry; }
+  /// True once the dribbler is off and the robot backs away (or has).
+  bool released() const { return phase_ == Phase::kRelease || phase_ == Phase::kDone; }
 
  private:
+  enum class Phase { kGrab, kCarry, kRelease, kDone };
+  PlayCommand grab(const PlayContext& context, const Vec2& point);
+  PlayCommand carry(const PlayContext& context, const Vec2& point, double orientation);
+  PlayCommand release(const PlayContext& context) const;
+  /// `limit` [m/s] as the navigation's cap, within the context's own cap.
+  std::optional<double> speed_cap(const PlayContext& context, double limit) const;
+
   DribblePlayParams params_;
   PlayStatus status_ = PlayStatus::kRunning;
-  int phase_ = 0;  // grab, carry, settle, release
+  Phase phase_ = Phase::kGrab;
+  int on_ticks_ = 0;          // ticks in a row with the ball on the dribbler
+  int off_ticks_ = 0;         // ticks in a row without
+  bool approaching_ = false;  // lined up, driving onto the ball
+  double heading_ = 0.0;      // [rad] the heading commanded while carrying
+  double cap_ = 0.0;          // [m/s] the speed allowed while carrying
+  double released_at_ = 0.0;  // [s] when the dribbler was switched off
+  double last_time_ = -1.0;   // [s] of the last update
+  double dt_ = 0.0;           // [s] since the update before
 };
 
 }  // namespace susano::ai

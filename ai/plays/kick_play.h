@@ -4,8 +4,6 @@
 // when asked. Stateful over ticks (approach, align, strike), so one object per robot.
 #pragma once
 
-#include <string_view>
-
 #include "ai/plays/play_command.h"
 #include "ai/plays/play_context.h"
 #include "common/ball_model.h"
@@ -33,6 +31,24 @@ struct KickPlayParams {
   double lateral_tolerance = 0.015;     // [m] of the ball from the kick line at the strike
   double strike_speed = 0.5;            // [m/s] towards the ball during the strike
   double max_ball_speed_to_kick = 0.5;  // [m/s] a faster ball is received first (TrapPlay)
+  /// [degree] above the ground for a chip: 45 flies furthest for a given speed (TIGERs' chip
+  /// plate is fixed at 45).
+  double chip_angle = 45.0;
+  /// [m] beyond the hold point that the strike aims the robot's centre at: the front meets the
+  /// ball on the way, at strike_speed, with the kicker armed.
+  double strike_depth = 0.05;
+  /// [m/s] the ball leaving the front faster than this (relative to it) is the kick: well above
+  /// the strike's own push, well below any pass (min_pass_speed).
+  double kick_detection_speed = 0.8;
+  /// The strike is abandoned (back to lining up) when the heading or the ball's offset from the
+  /// kick line grows beyond this multiple of aim_tolerance / lateral_tolerance.
+  double abort_factor = 3.0;
+  /// [m] from the behind point within which the robot counts as there (lined up, turning).
+  double behind_tolerance = 0.04;
+  /// [m/s] an average approach speed, to predict where a rolling ball will be when the robot
+  /// gets behind it.
+  double approach_speed = 1.5;
+  double max_lead_time = 1.0;  // [s] cap of that prediction
 };
 
 /// Pass_kick / Shoot_kick for one robot.
@@ -47,12 +63,26 @@ class KickPlay {
   /// Start over (a new goal or a new robot).
   void reset();
   const KickPlayParams& params() const { return params_; }
+  /// True while the play strikes (the kicker armed, the robot going for the ball).
+  bool striking() const { return phase_ == Phase::kStrike; }
+  /// [m/s] the kick speed commanded last (0 before the strike), for tests and annotations.
+  double last_kick_speed() const { return last_kick_speed_; }
+  /// [s] world time at which the kick was seen (valid when status() is kDone).
+  double kick_time() const { return kick_time_; }
 
  private:
+  enum class Phase { kApproach, kStrike, kDone };
+  /// The kick speed [m/s] to command for `goal` from the ball at `ball` along `direction`,
+  /// net of the robot's velocity along it.
+  double kick_speed(const PlayContext& context, const KickGoal& goal, const Vec2& ball,
+                    const Vec2& direction) const;
+
   KickPlayParams params_;
   PlayStatus status_ = PlayStatus::kRunning;
-  int phase_ = 0;  // the play's own stages (approach, align, strike)
+  Phase phase_ = Phase::kApproach;
   double kick_time_ = 0.0;
+  double last_kick_speed_ = 0.0;
+  Vec2 direction_ = Vec2::UnitX();  // the kick line's direction at the strike
 };
 
 /// [m/s] the straight kick speed that makes a ball on the ground arrive `distance` [m] away at

@@ -61,3 +61,12 @@ susano_add_test(NAME ai_evaluation_tests
     evaluation/threat_test.cpp
   LIBS susano_ai)
 target_include_directories(ai_evaluation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The plays (ai/plays): unit tests on hand-made worlds, and passes, shots, receptions and
+# dribbling in lock-step with the simulator under the realistic preset.
+susano_add_test(NAME ai_plays_tests
+  SOURCES
+    allocation_counter.cpp
+    plays/play_harness.cpp
+    plays/plays_test.cpp
+  LIBS susano_ai susano_sim)
+target_include_directories(ai_plays_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

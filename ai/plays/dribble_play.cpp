@@ -1,0 +1,251 @@
+#include "ai/plays/dribble_play.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ai/plays/ball_contact.h"
+
+namespace susano::ai {
+
+namespace {
+
+constexpr std::string_view kDribbleName = "Dribble";
+
+/// [s] the tick length assumed before two updates have been seen (the match's 66.7 Hz).
+constexpr double kDefaultTick = 0.015;
+/// [s] a longer gap between updates is not one tick (the play was not run): use kDefaultTick.
+constexpr double kMaxTick = 0.05;
+/// [m/s] the carrying speed cap never goes below this near the point (a cap of 0 would stop
+/// the robot short of it).
+constexpr double kMinCarryCap = 0.05;
+/// [m] tiny vectors have no direction.
+constexpr double kMinDirection = 1e-6;
+/// [m] the robot lines up within this of its standoff point before driving onto the ball.
+constexpr double kLineUpDistance = 0.04;
+/// Once driving onto the ball, it keeps going while within this multiple of the line-up
+/// tolerances (no flicker between lining up and taking the ball on noise).
+constexpr double kGrabHysteresis = 2.0;
+/// [m] a ball pulled away from a wall is aimed this far beyond wall_clearance.
+constexpr double kWallExtra = 0.05;
+/// [m] the robot backs away this far beyond release_distance (it stops short by its arrival
+/// tolerance and the vision's noise).
+constexpr double kReleaseExtra = 0.03;
+
+/// Brake to rest where the robot is.
+PlayCommand stop_command(const PlayContext& context) {
+  PlayCommand command;
+  command.play = kDribbleName;
+  command.motion = PlayMotion::kStop;
+  command.move.constraints = context.constraints;
+  command.move.target = context.robot.position;
+  command.move.orientation = context.robot.orientation;
+  return command;
+}
+
+}  // namespace
+
+void DribblePlay::reset() {
+  status_ = PlayStatus::kRunning;
+  phase_ = Phase::kGrab;
+  on_ticks_ = 0;
+  off_ticks_ = 0;
+  approaching_ = false;
+  heading_ = 0.0;
+  cap_ = 0.0;
+  released_at_ = 0.0;
+  last_time_ = -1.0;
+  dt_ = 0.0;
+}
+
+std::optional<double> DribblePlay::speed_cap(const PlayContext& context, double limit) const {
+  const double cap = limit + params_.speed_cap_margin;
+  if (context.constraints.max_speed) return std::min(*context.constraints.max_speed, cap);
+  return cap;
+}
+
+PlayCommand DribblePlay::grab(const PlayContext& context, const Vec2& point) {
+  const TrackedBall& ball = context.world.ball;
+  const TrackedRobot& robot = context.robot;
+  const RobotSpecs& specs = context.specs;
+  const FieldGeometry& field = context.world.field;
+  const double arm = specs.center_to_dribbler + field.ball_radius;
+  const Rect area = field.playing_area();
+
+  // Take the ball facing the point, from behind it; a ball too close to a wall for the robot
+  // to get behind it is taken facing the wall (or the corner) and pulled out backwards.
+  const double wall_distance = -area.signed_distance(ball.position);
+  Vec2 d = point - ball.position;
+  if (d.norm() < params_.placed_tolerance) d = ball.position - robot.position;
+  if (d.norm() < kMinDirection) d = unit_vector(robot.orientation);
+  d.normalize();
+  const Vec2 standoff_point = ball.position - (arm + params_.grab_standoff) * d;
+  const bool near_wall = wall_distance < params_.wall_clearance;
+  if (!area.contains(standoff_point, -(specs.radius + params_.grab_standoff))) {
+    const Vec2 inside = area.clamp_inside(ball.position, params_.wall_clearance);
+    const Vec2 towards_wall = ball.position - inside;
+    if (towards_wall.norm() > kMinDirection) d = towards_wall.normalized();
+  }
+  const double heading = angle_of(d);
+  const Vec2 rel = robot.position - ball.position;
+  const double lateral = std::abs(rel.dot(perpendicular(d)));
+  const double heading_error = std::abs(angle_difference(heading, robot.orientation));
+  const Vec2 standoff = ball.position - (arm + params_.grab_standoff) * d;
+
+  const double slack = approaching_ ? kGrabHysteresis : 1.0;
+  const bool lined_up = lateral < slack * params_.grab_lateral_tolerance &&
+                        heading_error < slack * params_.grab_heading_tolerance && rel.dot(d) < 0.0;
+  approaching_ = lined_up && (approaching_ || (robot.position - standoff).norm() < kLineUpDistance);
+
+  PlayCommand command;
+  command.play = kDribbleName;
+  command.dribbler_speed = params_.dribbler_speed;
+  command.move.constraints = context.constraints;
+  command.move.orientation = heading;
+  // At a wall the robot has to go where the navigation's wall margin would not let it.
+  if (near_wall) command.move.constraints.field_bound = FieldBound::kNone;
+  if (approaching_) {
+    command.move.target = ball.position - (arm - params_.grab_depth) * d;
+    command.move.constraints.avoid_ball = false;
+    command.move.constraints.max_speed = speed_cap(context, params_.grab_speed);
+  } else {
+    command.move.target = standoff;
+    command.move.constraints.avoid_ball = true;
+  }
+  return command;
+}
+
+PlayCommand DribblePlay::carry(const PlayContext& context, const Vec2& point, double orientation) {
+  const TrackedBall& ball = context.world.ball;
+  const TrackedRobot& robot = context.robot;
+  const RobotSpecs& specs = context.specs;
+  const FieldGeometry& field = context.world.field;
+  const double arm = specs.center_to_dribbler + field.ball_radius;
+  const Rect area = field.playing_area();
+  const double a = params_.acceleration_fraction * specs.dribbler.max_pull_acceleration;
+
+  PlayCommand command;
+  command.play = kDribbleName;
+  command.dribbler_speed = params_.dribbler_speed;
+  command.move.constraints = context.constraints;
+  command.move.constraints.avoid_ball = false;
+
+  Vec2 target;
+  if (-area.signed_distance(ball.position) < params_.wall_clearance) {
+    // Out from the wall first, backwards and without turning.
+    command.move.constraints.field_bound = FieldBound::kNone;
+    const Vec2 out = area.clamp_inside(ball.position, params_.wall_clearance + kWallExtra);
+    target = out - arm * unit_vector(heading_);
+  } else {
+    // Turn gently towards the final heading on the way (the envelope's bound on an arc).
+    const double turn = angle_difference(orientation, heading_);
+    const double step = params_.max_turn_rate * dt_;
+    heading_ = normalize_angle(heading_ + std::clamp(turn, -step, step));
+    target = point - arm * unit_vector(heading_);
+  }
+  // Speed up and brake within the share of the pull: the cap rises by a dt per tick and falls
+  // along sqrt(2 a d) towards the point, so that the navigation cannot go harder.
+  const double remaining = (target - robot.position).norm();
+  cap_ = std::min({cap_ + a * dt_, std::sqrt(2.0 * a * remaining), params_.max_speed});
+  cap_ = std::max(cap_, kMinCarryCap);
+  command.move.constraints.max_speed = speed_cap(context, cap_);
+  command.move.target = target;
+  command.move.orientation = heading_;
+  return command;
+}
+
+PlayCommand DribblePlay::release(const PlayContext& context) const {
+  const TrackedBall& ball = context.world.ball;
+  const TrackedRobot& robot = context.robot;
+  const double arm = context.specs.center_to_dribbler + context.world.field.ball_radius;
+  PlayCommand command;
+  command.play = kDribbleName;
+  command.dribbler_speed = 0.0;
+  command.move.constraints = context.constraints;
+  command.move.constraints.avoid_ball = false;
+  command.move.constraints.field_bound = FieldBound::kNone;
+  command.move.orientation = robot.orientation;
+  if (context.world.time - released_at_ < params_.release_wait) {
+    command.move.target = robot.position;
+    return command;
+  }
+  command.move.target = ball.position - (arm + params_.release_distance + kReleaseExtra) *
+                                            unit_vector(robot.orientation);
+  command.move.constraints.max_speed = speed_cap(context, params_.release_speed);
+  return command;
+}
+
+PlayCommand DribblePlay::update(const PlayContext& context, const Vec2& point, double orientation) {
+  const double now = context.world.time;
+  dt_ = (last_time_ >= 0.0 && now - last_time_ > 0.0 && now - last_time_ <= kMaxTick)
+            ? now - last_time_
+            : kDefaultTick;
+  last_time_ = now;
+
+  const TrackedBall& ball = context.world.ball;
+  const TrackedRobot& robot = context.robot;
+  const RobotSpecs& specs = context.specs;
+  const double ball_radius = context.world.field.ball_radius;
+  const bool on = ball_on_dribbler(robot, ball, specs, ball_radius);
+  on_ticks_ = on ? on_ticks_ + 1 : 0;
+  off_ticks_ = on ? 0 : off_ticks_ + 1;
+  const double ball_error = (ball.position - point).norm();
+  const bool ball_placed =
+      ball_error <= params_.placed_tolerance && ball.velocity.norm() < params_.settle_speed;
+  const BallOnFront front = ball_on_front(robot, ball, specs, ball_radius);
+  const bool clear = front.forward >= params_.release_distance ||
+                     (ball.position - robot.position).norm() >=
+                         specs.radius + ball_radius + params_.release_distance;
+
+  if (phase_ == Phase::kDone) return stop_command(context);
+  if (!ball.visible) {
+    status_ = PlayStatus::kRunning;
+    return stop_command(context);
+  }
+  if (!on && phase_ != Phase::kRelease && ball.velocity.norm() > params_.lost_ball_speed) {
+    status_ = PlayStatus::kFailed;
+    phase_ = Phase::kGrab;
+    return stop_command(context);
+  }
+  status_ = PlayStatus::kRunning;
+
+  if (phase_ == Phase::kGrab) {
+    if (ball_placed && clear && !on) {
+      phase_ = Phase::kDone;
+      status_ = PlayStatus::kDone;
+      return stop_command(context);
+    }
+    if (on_ticks_ >= params_.grab_ticks) {
+      phase_ = Phase::kCarry;
+      heading_ = robot.orientation;
+      cap_ = robot.velocity.norm();
+      approaching_ = false;
+    } else {
+      return grab(context, point);
+    }
+  }
+  if (phase_ == Phase::kCarry) {
+    if (off_ticks_ >= params_.lost_ticks) {
+      phase_ = Phase::kGrab;
+      return grab(context, point);
+    }
+    if (ball_placed && robot.velocity.norm() < params_.settle_speed) {
+      phase_ = Phase::kRelease;
+      released_at_ = now;
+    } else {
+      return carry(context, point, orientation);
+    }
+  }
+  // Release.
+  if (ball_error > params_.placed_tolerance) {
+    phase_ = Phase::kGrab;
+    return grab(context, point);
+  }
+  if (clear && now - released_at_ >= params_.release_wait) {
+    phase_ = Phase::kDone;
+    status_ = PlayStatus::kDone;
+    return stop_command(context);
+  }
+  return release(context);
+}
+
+}  // namespace susano::ai
