@@ -29,8 +29,9 @@ BallOnFront ball_on_front(const TrackedRobot& robot, const TrackedBall& ball,
 struct BallContactParams {
   /// [m] the ball's centre at most this far beyond the hold point: the tracker's noise (about
   /// 2 mm), a ball the roller has not pulled in all the way (its capture gap is 5 mm) and the
-  /// vision's lag on a moving robot. Susano's choice.
-  double max_forward = 0.03;
+  /// tracker's estimate of a ball hidden at the front (kept where it was last seen relative to
+  /// the robot, a few centimetres out when it came in fast). Susano's choice.
+  double max_forward = 0.05;
   /// [m] ... and at most this far pressed in (a ball cannot be; the tracker's estimate of a
   /// hidden ball can be off by this much).
   double max_behind = 0.03;

@@ -43,6 +43,9 @@ void KickPlay::reset() {
   phase_ = Phase::kApproach;
   kick_time_ = 0.0;
   last_kick_speed_ = 0.0;
+  armed_time_ = -1.0;
+  seen_ball_ = Vec2::Zero();
+  seen_ = false;
   direction_ = Vec2::UnitX();
 }
 
@@ -91,11 +94,16 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
     return command;
   }
 
-  // The kick: the ball leaves the front fast (or takes off after a chip) while armed.
-  if (phase_ == Phase::kStrike && ball.visible) {
+  // The kick: the ball leaves the front fast (or takes off after a chip) while armed, or soon
+  // after (the tracker sees the new speed a few ticks late).
+  const bool armed_recently =
+      armed_time_ >= 0.0 && context.world.time - armed_time_ <= params_.kick_detection_window;
+  // A ball the tracker takes to be hidden at the front moves with the robot: not a kick.
+  if ((phase_ == Phase::kStrike || armed_recently) && ball.visible && !ball.occluded) {
     const BallOnFront front = ball_on_front(robot, ball, specs, ball_radius);
-    const bool left_fast = front.separating_speed > params_.kick_detection_speed &&
-                           ball.velocity.dot(direction_) > params_.kick_detection_speed;
+    const double away = ball.velocity.dot(direction_);
+    const bool left_fast = away > params_.kick_detection_speed &&
+                           front.separating_speed > params_.kick_separation_speed;
     if (left_fast || (goal.chip && ball.flying)) {
       phase_ = Phase::kDone;
       status_ = PlayStatus::kDone;
@@ -106,8 +114,12 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
   }
 
   // Nothing to kick: the ball is gone, in the air, or too fast to meet from behind.
+  // (Right after a strike a fast ball may still turn out to be the kick: wait for the window.)
+  // (A ball the tracker takes to be hidden at the front moves with the robot: its speed is
+  // the robot's, not a reason to give up.)
   if (!ball.visible || ball.flying ||
-      (phase_ != Phase::kStrike && ball.velocity.norm() > params_.max_ball_speed_to_kick)) {
+      (phase_ != Phase::kStrike && !armed_recently && !ball.occluded &&
+       ball.velocity.norm() > params_.max_ball_speed_to_kick)) {
     status_ = PlayStatus::kFailed;
     phase_ = Phase::kApproach;
     command.motion = PlayMotion::kStop;
@@ -127,7 +139,16 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
                      params_.max_lead_time)
           : std::min((robot.position - behind_now).norm() / params_.approach_speed,
                      params_.max_lead_time);
-  const PredictedBall predicted = context.ball.at(lead);
+  PredictedBall predicted = context.ball.at(lead);
+  if (ball.occluded && seen_) {
+    // Hidden at the robot, the tracker moves the ball with it: keep the last ball seen (the
+    // strike goes on through it, lining up does not chase the robot's own motion).
+    predicted.position = seen_ball_;
+    predicted.velocity = Vec2::Zero();
+  } else {
+    seen_ball_ = predicted.position;
+    seen_ = true;
+  }
   const Vec2 p = predicted.position;
 
   const Vec2 to_aim = goal.aim - p;
@@ -150,7 +171,9 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
     if (off_line || passed) phase_ = Phase::kApproach;
   } else {
     const bool there = (robot.position - behind).norm() < params_.behind_tolerance;
-    if (there && std::abs(lateral) < params_.lateral_tolerance &&
+    const bool still = (robot.velocity - predicted.velocity).norm() < params_.strike_start_speed &&
+                       std::abs(robot.angular_velocity) < params_.strike_start_angular_speed;
+    if (there && still && std::abs(lateral) < params_.lateral_tolerance &&
         heading_error < params_.aim_tolerance) {
       phase_ = Phase::kStrike;
     }
@@ -163,6 +186,7 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
     command.move.arrival_velocity = params_.strike_speed * d + predicted.velocity;
     command.move.constraints.avoid_ball = false;
     last_kick_speed_ = kick_speed(context, goal, p, d);
+    armed_time_ = context.world.time;
     command.kick_speed = last_kick_speed_;
     command.kick_angle = goal.chip ? params_.chip_angle : 0.0;
   } else {

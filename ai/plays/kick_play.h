@@ -24,11 +24,13 @@ struct KickGoal {
 
 /// Tunable parameters of the kick (defaults are Susano's choices, documented with them).
 struct KickPlayParams {
-  double shot_speed = 6.0;              // [m/s] below the rules' 6.5 with the kicker's spread
-  double min_pass_speed = 1.0;          // [m/s] a pass slower than this dies on the carpet
-  double approach_distance = 0.12;      // [m] ball centre to robot front while lining up
-  double aim_tolerance = 0.03;          // [rad] heading error at which the strike starts
-  double lateral_tolerance = 0.015;     // [m] of the ball from the kick line at the strike
+  double shot_speed = 6.0;          // [m/s] below the rules' 6.5 with the kicker's spread
+  double min_pass_speed = 1.0;      // [m/s] a pass slower than this dies on the carpet
+  double approach_distance = 0.12;  // [m] ball centre to robot front while lining up
+  /// [rad] heading error at which the strike starts: the kick leaves along the heading, so
+  /// this is an aiming error (0.02 rad is 12 cm at 6 m, below the kicker's own 0.035 rad).
+  double aim_tolerance = 0.02;
+  double lateral_tolerance = 0.01;      // [m] of the ball from the kick line at the strike
   double strike_speed = 0.5;            // [m/s] towards the ball during the strike
   double max_ball_speed_to_kick = 0.5;  // [m/s] a faster ball is received first (TrapPlay)
   /// [degree] above the ground for a chip: 45 flies furthest for a given speed (TIGERs' chip
@@ -37,9 +39,15 @@ struct KickPlayParams {
   /// [m] beyond the hold point that the strike aims the robot's centre at: the front meets the
   /// ball on the way, at strike_speed, with the kicker armed.
   double strike_depth = 0.05;
-  /// [m/s] the ball leaving the front faster than this (relative to it) is the kick: well above
-  /// the strike's own push, well below any pass (min_pass_speed).
+  /// [m/s] the ball moving along the kick line faster than this, and away from the front by
+  /// more than kick_separation_speed, is the kick: well above the strike's own push (the
+  /// front's speed), below any pass (min_pass_speed). The tracker sees a kick's speed a few
+  /// ticks late, so the separation asked for is small.
   double kick_detection_speed = 0.8;
+  double kick_separation_speed = 0.3;
+  /// [s] after the strike ends (the ball left the front, the tracker still catching up) a ball
+  /// moving away along the kick line faster than kick_detection_speed still counts as kicked.
+  double kick_detection_window = 0.3;
   /// The strike is abandoned (back to lining up) when the heading or the ball's offset from the
   /// kick line grows beyond this multiple of aim_tolerance / lateral_tolerance.
   double abort_factor = 3.0;
@@ -48,6 +56,11 @@ struct KickPlayParams {
   /// [m/s] an average approach speed, to predict where a rolling ball will be when the robot
   /// gets behind it.
   double approach_speed = 1.5;
+  /// [m/s] and [rad/s] the strike starts only from (nearly) rest behind the ball: the kicker
+  /// adds the robot's velocity to the ball's, so a robot still sliding sideways onto the line
+  /// sends the ball off it (0.1 m/s across a 3 m/s kick is 0.03 rad).
+  double strike_start_speed = 0.15;
+  double strike_start_angular_speed = 0.3;
   double max_lead_time = 1.0;  // [s] cap of that prediction
 };
 
@@ -82,6 +95,9 @@ class KickPlay {
   Phase phase_ = Phase::kApproach;
   double kick_time_ = 0.0;
   double last_kick_speed_ = 0.0;
+  double armed_time_ = -1.0;        // [s] world time of the last tick with the kicker armed
+  Vec2 seen_ball_ = Vec2::Zero();   // [m] the predicted ball of the last tick it was not hidden
+  bool seen_ = false;               // seen_ball_ is set
   Vec2 direction_ = Vec2::UnitX();  // the kick line's direction at the strike
 };
 

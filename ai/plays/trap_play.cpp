@@ -118,34 +118,44 @@ PlayCommand TrapPlay::intercept(const PlayContext& context) {
   const Vec2 u = ball.direction();
   const double min_slack = params_.interception.min_slack;
 
+  // Interception is computed for the robot's front as it will stand (facing the ball): the
+  // centre then goes to the point plus arm along the path.
+  const Vec2 front = robot.position - arm * u;
   Interception chosen;
   if (giving_way_ && target_ && ball.distance_along(target_->point) > 0.0 &&
       ball.path_offset(target_->point) < params_.hysteresis.max_path_offset) {
     // The ball is about to arrive: keep the point (projected onto the path).
-    chosen = interception_at(ball, ball.distance_along(target_->point), robot.position,
-                             robot.velocity, specs.limits, min_slack);
+    chosen = interception_at(ball, ball.distance_along(target_->point), front, robot.velocity,
+                             specs.limits, min_slack);
   } else {
     giving_way_ = false;
     // The nearest point of the path, when the robot gets there in time (a sideways step, the
     // ball met head-on); else the earliest reachable one.
     const double max_distance =
         distance_to_leave(context.world.field.field_with_lines(), ball.position(), u);
-    const double nearest = ball.distance_along(robot.position);
+    const double nearest = ball.distance_along(front);
     Interception candidate;
     bool have = false;
     if (nearest > 0.0 && nearest < std::min(ball.stop_distance(), max_distance)) {
-      candidate =
-          interception_at(ball, nearest, robot.position, robot.velocity, specs.limits, min_slack);
+      candidate = interception_at(ball, nearest, front, robot.velocity, specs.limits, min_slack);
       have = candidate.kind == InterceptionKind::kBeforeBall;
     }
     if (!have) {
-      candidate = find_interception(ball, robot.position, robot.velocity, specs.limits,
-                                    params_.interception, max_distance);
+      candidate = find_interception(ball, front, robot.velocity, specs.limits, params_.interception,
+                                    max_distance);
     }
     std::optional<Vec2> previous;
     if (target_) previous = target_->point;
-    chosen = keep_or_replace(candidate, previous, ball, robot.position, robot.velocity,
-                             specs.limits, min_slack, params_.hysteresis);
+    chosen = keep_or_replace(candidate, previous, ball, front, robot.velocity, specs.limits,
+                             min_slack, params_.hysteresis);
+    // In place with the ball close: commit to the point (its slack shrinks as the ball comes,
+    // which must not move it).
+    const bool in_place =
+        (robot.position - (chosen.point + arm * u)).norm() < params_.commit_distance;
+    if (in_place && chosen.kind == InterceptionKind::kBeforeBall &&
+        chosen.ball_time < params_.commit_time) {
+      giving_way_ = true;
+    }
   }
   target_ = chosen;
   status_ = chosen.kind == InterceptionKind::kPathEnd ? PlayStatus::kFailed : PlayStatus::kRunning;
@@ -160,10 +170,10 @@ PlayCommand TrapPlay::intercept(const PlayContext& context) {
   const Vec2 centre = chosen.point + arm * u;
   command.move.target = centre;
   const double ball_time = chosen.ball_time;
-  if (chosen.kind != InterceptionKind::kStopPoint && ball_time < params_.give_way_time) {
+  if (giving_way_ && chosen.kind != InterceptionKind::kStopPoint &&
+      ball_time < params_.give_way_time) {
     // Give way: move along with the ball at give_way_fraction of its speed when it arrives,
     // so that it meets the roller slowly.
-    giving_way_ = true;
     const double arriving = ball.at(ball_time).velocity.norm();
     const double v = params_.give_way_fraction * arriving;
     command.move.target = centre + (v * params_.give_way_time) * u;

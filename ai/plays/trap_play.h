@@ -20,8 +20,11 @@ struct TrapPlayParams {
   /// so that the relative speed stays under the dribbler's bounce speed.
   double give_way_fraction = 0.3;
   /// [m] the ball within this distance of the front centre, and slower than the robot by
-  /// less than hold_speed, is held.
-  double hold_distance = 0.03;
+  /// less than hold_speed, is held. Above the tracker's noise, the roller's capture gap
+  /// (5 mm) and the offset at which the tracker keeps a ball it no longer sees at a robot's
+  /// front (where it last saw it relative to the robot: a ball coming in at 0.6 m/s is seen
+  /// about 4 cm short of the front).
+  double hold_distance = 0.05;
   double hold_speed = 0.5;  // [m/s]
   /// Ticks in a row the ball must be held before the trap counts as done (one noisy tick is
   /// not a reception).
@@ -30,6 +33,11 @@ struct TrapPlayParams {
   double slow_ball_speed = 0.3;
   /// [s] the robot starts to give way when the ball is this far from its front.
   double give_way_time = 0.25;
+  /// [s] with the ball this close in time, and the robot within commit_distance [m] of its
+  /// place, the point is kept whatever the search says (a point that is reached is not left
+  /// for one reached by a slightly larger slack).
+  double commit_time = 0.6;
+  double commit_distance = 0.1;
   /// [m] the front is aimed this far into a ball that is collected, so that it touches it at
   /// a walking pace instead of stopping just short of it.
   double collect_depth = 0.01;
@@ -81,7 +89,7 @@ class TrapPlay {
   std::optional<Interception> target_;
   PlayStatus status_ = PlayStatus::kRunning;
   int held_ticks_ = 0;
-  bool giving_way_ = false;  // the ball is about to arrive: the point is frozen
+  bool giving_way_ = false;  // committed: the ball is about to arrive, the point is frozen
   double last_time_ = -1.0;  // [s] of the last update
   double dt_ = 0.0;          // [s] since the update before
   bool ball_came_ = false;   // the pass was seen on its way (the receive point is done with)

@@ -67,6 +67,7 @@ susano_add_test(NAME ai_plays_tests
   SOURCES
     allocation_counter.cpp
     plays/play_harness.cpp
+    plays/plays_lockstep_test.cpp
     plays/plays_test.cpp
   LIBS susano_ai susano_sim)
 target_include_directories(ai_plays_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

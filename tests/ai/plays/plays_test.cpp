@@ -107,10 +107,19 @@ TEST(KickPlay, StrikesWhenLinedUpWithTheSpeedNetOfTheRobots) {
   const double behind = s.arm() + play.params().approach_distance;
   s.robot().position = Vec2(1.0, 1.0 - behind);
   s.robot().orientation = kPi / 2.0;
-  s.robot().velocity = Vec2(0.0, 0.3);
+  // Still sliding onto the line: the kicker would add that velocity to the ball's, so no
+  // strike yet.
+  s.robot().velocity = Vec2(0.3, 0.0);
   KickGoal goal;
   goal.aim = aim;
   goal.arrival_speed = 1.5;
+  play.update(s.context(), goal);
+  EXPECT_FALSE(play.striking());
+  // At rest: the strike starts; moving towards the ball, the kick speed is net of that.
+  s.robot().velocity = Vec2::Zero();
+  play.update(s.context(), goal);
+  ASSERT_TRUE(play.striking());
+  s.robot().velocity = Vec2(0.0, 0.3);
   const PlayCommand c = play.update(s.context(), goal);
   EXPECT_TRUE(play.striking());
   EXPECT_FALSE(c.move.constraints.avoid_ball);
@@ -189,13 +198,14 @@ TEST(KickPlay, ChipLandsAtTheChipDistanceWithTheRobotsVelocity) {
   KickPlay play;
   const double behind = s.arm() + play.params().approach_distance;
   s.robot().position = Vec2(-behind, 0.0);
-  s.robot().velocity = Vec2(0.4, 0.0);
   KickGoal goal;
   goal.aim = Vec2(4.0, 0.0);
   goal.chip = true;
   goal.chip_distance = 2.0;
-  const PlayCommand c = play.update(s.context(), goal);
+  play.update(s.context(), goal);
   ASSERT_TRUE(play.striking());
+  s.robot().velocity = Vec2(0.4, 0.0);
+  const PlayCommand c = play.update(s.context(), goal);
   EXPECT_DOUBLE_EQ(c.kick_angle, play.params().chip_angle);
   const double a = to_radians(c.kick_angle);
   const double v = c.kick_speed;
@@ -346,7 +356,7 @@ TEST(BallContact, OnTheDribblerOnlyAtTheFront) {
   const double arm = s.arm();
   s.set_ball(Vec2(arm + 0.005, 0.01));
   EXPECT_TRUE(ball_on_dribbler(s.robot(), s.world.ball, s.specs, s.world.field.ball_radius));
-  s.set_ball(Vec2(arm + 0.05, 0.0));
+  s.set_ball(Vec2(arm + 0.08, 0.0));
   EXPECT_FALSE(ball_on_dribbler(s.robot(), s.world.ball, s.specs, s.world.field.ball_radius));
   s.set_ball(Vec2(-arm, 0.0));  // behind
   EXPECT_FALSE(ball_on_dribbler(s.robot(), s.world.ball, s.specs, s.world.field.ball_radius));
