@@ -30,7 +30,8 @@ bool ball_on_dribbler(const TrackedRobot& robot, const TrackedBall& ball, const 
   if (!ball.visible || ball.flying) return false;
   const BallOnFront b = ball_on_front(robot, ball, specs, ball_radius);
   const double half_width = 0.5 * specs.dribbler_width() * params.lateral_fraction;
-  return b.forward <= params.max_forward && b.forward >= -params.max_behind &&
+  const double max_forward = ball.occluded ? params.max_forward_hidden : params.max_forward;
+  return b.forward <= max_forward && b.forward >= -params.max_behind &&
          std::abs(b.lateral) <= half_width && b.relative_speed <= params.max_relative_speed;
 }
 

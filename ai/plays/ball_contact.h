@@ -32,6 +32,10 @@ struct BallContactParams {
   /// tracker's estimate of a ball hidden at the front (kept where it was last seen relative to
   /// the robot, a few centimetres out when it came in fast). Susano's choice.
   double max_forward = 0.05;
+  /// [m] the same for a ball the tracker takes to be hidden at a robot: it keeps it where it was
+  /// last seen relative to the robot, and near a wall far from the camera the vision's offset
+  /// towards the camera (up to 2 cm under `realistic`) adds to that.
+  double max_forward_hidden = 0.08;
   /// [m] ... and at most this far pressed in (a ball cannot be; the tracker's estimate of a
   /// hidden ball can be off by this much).
   double max_behind = 0.03;

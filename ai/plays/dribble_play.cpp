@@ -49,6 +49,7 @@ void DribblePlay::reset() {
   phase_ = Phase::kGrab;
   on_ticks_ = 0;
   off_ticks_ = 0;
+  grab_ticks_ = 0;
   approaching_ = false;
   heading_ = 0.0;
   cap_ = 0.0;
@@ -63,8 +64,8 @@ std::optional<double> DribblePlay::speed_cap(const PlayContext& context, double 
   return cap;
 }
 
-PlayCommand DribblePlay::grab(const PlayContext& context, const Vec2& point) {
-  const TrackedBall& ball = context.world.ball;
+PlayCommand DribblePlay::grab(const PlayContext& context, const TrackedBall& ball,
+                              const Vec2& point) {
   const TrackedRobot& robot = context.robot;
   const RobotSpecs& specs = context.specs;
   const FieldGeometry& field = context.world.field;
@@ -114,8 +115,8 @@ PlayCommand DribblePlay::grab(const PlayContext& context, const Vec2& point) {
   return command;
 }
 
-PlayCommand DribblePlay::carry(const PlayContext& context, const Vec2& point, double orientation) {
-  const TrackedBall& ball = context.world.ball;
+PlayCommand DribblePlay::carry(const PlayContext& context, const TrackedBall& ball,
+                               const Vec2& point, double orientation) {
   const TrackedRobot& robot = context.robot;
   const RobotSpecs& specs = context.specs;
   const FieldGeometry& field = context.world.field;
@@ -153,8 +154,7 @@ PlayCommand DribblePlay::carry(const PlayContext& context, const Vec2& point, do
   return command;
 }
 
-PlayCommand DribblePlay::release(const PlayContext& context) const {
-  const TrackedBall& ball = context.world.ball;
+PlayCommand DribblePlay::release(const PlayContext& context, const TrackedBall& ball) const {
   const TrackedRobot& robot = context.robot;
   const double arm = context.specs.center_to_dribbler + context.world.field.ball_radius;
   PlayCommand command;
@@ -181,10 +181,18 @@ PlayCommand DribblePlay::update(const PlayContext& context, const Vec2& point, d
             : kDefaultTick;
   last_time_ = now;
 
-  const TrackedBall& ball = context.world.ball;
   const TrackedRobot& robot = context.robot;
   const RobotSpecs& specs = context.specs;
   const double ball_radius = context.world.field.ball_radius;
+  // Carried, the ball is often hidden from the cameras by the robot (the tracker then loses it
+  // after a while): a ball not seen, or hidden, while carrying is taken to be on the front.
+  TrackedBall ball = context.world.ball;
+  if (phase_ == Phase::kCarry && (!ball.visible || ball.occluded)) {
+    ball.position = hold_point(robot, specs, ball_radius);
+    ball.velocity = robot.velocity;
+    ball.visible = true;
+    ball.occluded = true;
+  }
   const bool on = ball_on_dribbler(robot, ball, specs, ball_radius);
   on_ticks_ = on ? on_ticks_ + 1 : 0;
   off_ticks_ = on ? 0 : off_ticks_ + 1;
@@ -214,38 +222,45 @@ PlayCommand DribblePlay::update(const PlayContext& context, const Vec2& point, d
       status_ = PlayStatus::kDone;
       return stop_command(context);
     }
-    if (on_ticks_ >= params_.grab_ticks) {
+    // Taken: on the front while driving onto it, and either pressed in or the robot stopped
+    // against it (near a wall the vision's offsets leave a centimetre or two of doubt).
+    const bool taken =
+        on && approaching_ &&
+        (front.forward < params_.grab_forward || robot.velocity.norm() < params_.settle_speed);
+    grab_ticks_ = taken ? grab_ticks_ + 1 : 0;
+    if (grab_ticks_ >= params_.grab_ticks) {
       phase_ = Phase::kCarry;
+      grab_ticks_ = 0;
       heading_ = robot.orientation;
       cap_ = robot.velocity.norm();
       approaching_ = false;
     } else {
-      return grab(context, point);
+      return grab(context, ball, point);
     }
   }
   if (phase_ == Phase::kCarry) {
     if (off_ticks_ >= params_.lost_ticks) {
       phase_ = Phase::kGrab;
-      return grab(context, point);
+      return grab(context, ball, point);
     }
     if (ball_placed && robot.velocity.norm() < params_.settle_speed) {
       phase_ = Phase::kRelease;
       released_at_ = now;
     } else {
-      return carry(context, point, orientation);
+      return carry(context, ball, point, orientation);
     }
   }
   // Release.
   if (ball_error > params_.placed_tolerance) {
     phase_ = Phase::kGrab;
-    return grab(context, point);
+    return grab(context, ball, point);
   }
   if (clear && now - released_at_ >= params_.release_wait) {
     phase_ = Phase::kDone;
     status_ = PlayStatus::kDone;
     return stop_command(context);
   }
-  return release(context);
+  return release(context, ball);
 }
 
 }  // namespace susano::ai

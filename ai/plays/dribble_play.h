@@ -33,6 +33,9 @@ struct DribblePlayParams {
   double grab_heading_tolerance = 0.1;   // [rad]
   /// Ticks in a row the ball must be on (off) the dribbler before it counts as taken (lost).
   int grab_ticks = 3;
+  /// [m] the ball counts as taken once it is within this of the hold point (or the robot has
+  /// stopped against it): the standoff (grab_standoff) is well outside it.
+  double grab_forward = 0.02;
   int lost_ticks = 10;
   /// [m] a ball closer than this to a wall is first pulled out backwards, without turning,
   /// until it is this far from the walls: a robot needs its radius (0.09) plus room to turn.
@@ -66,9 +69,11 @@ class DribblePlay {
 
  private:
   enum class Phase { kGrab, kCarry, kRelease, kDone };
-  PlayCommand grab(const PlayContext& context, const Vec2& point);
-  PlayCommand carry(const PlayContext& context, const Vec2& point, double orientation);
-  PlayCommand release(const PlayContext& context) const;
+  // Each with `ball`: the tracked ball, or where it is taken to be while carried unseen.
+  PlayCommand grab(const PlayContext& context, const TrackedBall& ball, const Vec2& point);
+  PlayCommand carry(const PlayContext& context, const TrackedBall& ball, const Vec2& point,
+                    double orientation);
+  PlayCommand release(const PlayContext& context, const TrackedBall& ball) const;
   /// `limit` [m/s] as the navigation's cap, within the context's own cap.
   std::optional<double> speed_cap(const PlayContext& context, double limit) const;
 
@@ -77,6 +82,7 @@ class DribblePlay {
   Phase phase_ = Phase::kGrab;
   int on_ticks_ = 0;          // ticks in a row with the ball on the dribbler
   int off_ticks_ = 0;         // ticks in a row without
+  int grab_ticks_ = 0;        // ticks in a row with the ball taken while grabbing
   bool approaching_ = false;  // lined up, driving onto the ball
   double heading_ = 0.0;      // [rad] the heading commanded while carrying
   double cap_ = 0.0;          // [m/s] the speed allowed while carrying

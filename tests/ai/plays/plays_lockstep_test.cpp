@@ -207,5 +207,134 @@ TEST(PlaysLockstep, PassesOfTwoToSixMetresArriveAndAreTrapped) {
   EXPECT_EQ(kicked, runs);
   EXPECT_GE(trapped, 0.9 * runs);
 }
+
+struct DribbleResult {
+  bool done = false;        // the play reported kDone
+  double time = 0.0;        // [s] until then
+  double ball_error = 1e9;  // [m] the true ball from the point at the end
+  double clearance = 0.0;   // [m] the true ball from the robot's hull at the end
+  int regrabs = 0;          // times the ball was lost while carrying
+  bool touching = false;    // the robot touches the ball at the end
+};
+
+/// Robot 0 starts 0.6 m from the ball towards `approach` [rad] and dribbles it to `point`,
+/// facing `orientation` [rad] at the end; then 1 s more to see that it stays clear.
+DribbleResult run_dribble(std::uint64_t seed, const Vec2& ball, double approach, const Vec2& point,
+                          double orientation) {
+  PlayHarness h(Division::kA, kRealistic, seed);
+  h.place_ball(ball);
+  const Vec2 start =
+      h.field().playing_area().clamp_inside(ball + 0.6 * unit_vector(approach), 0.15);
+  h.place_robot(0, start, approach + kPi);
+  h.settle(0.3);
+  DribblePlay play;
+  DribbleResult out;
+  bool was_carrying = false;
+  const double begin = h.time();
+  double done_at = -1.0;
+  while (h.time() < begin + 25.0) {
+    h.tick([&](PlayHarness& run) {
+      if (auto c = run.context(0)) {
+        PlayCommand command = play.update(*c, point, orientation);
+        run.execute(0, command);
+      }
+    });
+    if (was_carrying && !play.carrying() && !play.released()) ++out.regrabs;
+    was_carrying = play.carrying();
+    if (std::getenv("PLAYS_DEBUG")) {
+      const auto r = h.truth(0);
+      const sim::BallState b = h.simulator().ball();
+      const WorldState& w = h.world();
+      const BallOnFront f = ball_on_front(w.ours[0], w.ball, h.specs(), h.field().ball_radius);
+      std::printf(
+          "t %.3f ball %.3f %.3f v %.2f %.2f | r %.3f %.3f o %.2f v %.2f %.2f | carry %d rel %d st "
+          "%d | tb %.3f %.3f vis %d occ %d F %.3f L %.3f rv %.2f\n",
+          h.time(), b.position.x(), b.position.y(), b.velocity.x(), b.velocity.y(), r->position.x(),
+          r->position.y(), r->orientation, r->velocity.x(), r->velocity.y(), play.carrying(),
+          play.released(), static_cast<int>(play.status()), w.ball.position.x(),
+          w.ball.position.y(), w.ball.visible, w.ball.occluded, f.forward, f.lateral,
+          f.relative_speed);
+    }
+    if (play.status() == PlayStatus::kDone && done_at < 0.0) {
+      done_at = h.time();
+      out.done = true;
+      out.time = done_at - begin;
+    }
+    if (done_at >= 0.0 && h.time() > done_at + 1.0) break;
+  }
+  const auto r = h.truth(0);
+  const Vec2 b = h.simulator().ball().position;
+  out.ball_error = (b - point).norm();
+  out.clearance = (b - r->position).norm() - h.specs().radius - h.field().ball_radius;
+  out.touching = r->touching_ball;
+  return out;
+}
+
+TEST(PlaysLockstep, DribblesTheBallToThePointAndLetsGo) {
+  // 1.5 m and 3 m in several directions, the robot starting on various sides (also on the
+  // side of the point), seeds in turn.
+  const double lengths[] = {1.5, 3.0};
+  const double directions[] = {0.0, 1.3, 2.6, 3.9, 5.2};
+  int runs = 0, placed = 0;
+  std::vector<double> errors, times, clearances;
+  std::uint64_t seed = 300;
+  for (double length : lengths) {
+    for (double direction : directions) {
+      const Vec2 ball(-0.5, 0.3);
+      const Vec2 point = ball + length * unit_vector(direction);
+      const double approach = direction + 2.0 * static_cast<double>(runs % 3);
+      const DribbleResult r = run_dribble(++seed, ball, approach, point, direction);
+      ++runs;
+      const bool ok = r.done && r.ball_error <= 0.15 && r.clearance >= 0.05 && !r.touching;
+      placed += ok;
+      errors.push_back(r.ball_error);
+      clearances.push_back(r.clearance);
+      if (r.done) times.push_back(r.time);
+      if (!ok || std::getenv("PLAYS_VERBOSE")) {
+        std::printf(
+            "  seed %llu length %.1f direction %.1f: done %d in %.1f s, error %.3f m, clear %.3f "
+            "m, regrabs %d\n",
+            static_cast<unsigned long long>(seed), length, direction, r.done, r.time, r.ball_error,
+            r.clearance, r.regrabs);
+      }
+    }
+  }
+  std::printf(
+      "dribbling: %d runs, %d placed within 0.15 m and released (%.0f%%); ball error median %.3f "
+      "m, "
+      "max %.3f m; clearance min %.3f m; time median %.1f s, max %.1f s\n",
+      runs, placed, 100.0 * placed / runs, quantile(errors, 0.5), quantile(errors, 1.0),
+      quantile(clearances, 0.0), quantile(times, 0.5), quantile(times, 1.0));
+  EXPECT_GE(placed, 0.9 * runs);
+}
+
+TEST(PlaysLockstep, PullsTheBallOutOfACornerAndOffAWall) {
+  PlayHarness probe(Division::kA, kRealistic, 1);
+  const Rect area = probe.field().playing_area();
+  const double r = probe.field().ball_radius + 0.002;
+  struct Case {
+    Vec2 ball;
+    Vec2 point;
+  };
+  const Case cases[] = {
+      {Vec2(area.max.x() - r, area.max.y() - r), Vec2(5.0, 3.5)},    // corner
+      {Vec2(area.min.x() + r, area.min.y() + r), Vec2(-5.0, -3.5)},  // the opposite corner
+      {Vec2(1.0, area.max.y() - r), Vec2(1.0, 3.5)},                 // touch line wall
+      {Vec2(area.max.x() - r, -2.5), Vec2(5.6, -2.8)},               // goal line wall, off the area
+  };
+  int placed = 0, runs = 0;
+  std::uint64_t seed = 400;
+  for (const Case& c : cases) {
+    const double approach = angle_of(c.point - c.ball);
+    const DribbleResult d = run_dribble(++seed, c.ball, approach, c.point, approach);
+    ++runs;
+    const bool ok = d.done && d.ball_error <= 0.15 && d.clearance >= 0.05 && !d.touching;
+    placed += ok;
+    std::printf("  wall case %d: done %d in %.1f s, error %.3f m, clear %.3f m, regrabs %d\n", runs,
+                d.done, d.time, d.ball_error, d.clearance, d.regrabs);
+  }
+  EXPECT_EQ(placed, runs);
+}
+
 }  // namespace
 }  // namespace susano::ai

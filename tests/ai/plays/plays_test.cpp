@@ -317,10 +317,13 @@ TEST(DribblePlay, DoneAtOnceWhenTheBallIsPlacedAndTheRobotClear) {
 TEST(DribblePlay, CarriesWithinTheEnvelope) {
   Scene s;
   s.set_ball(Vec2(0.0, 0.0));
-  s.robot().position = Vec2(-s.arm(), 0.0);
   DribblePlay play;
   const Vec2 point(2.0, 0.0);
-  PlayCommand c;
+  // Lined up at the standoff, then onto the ball.
+  s.robot().position = Vec2(-s.arm() - DribblePlayParams{}.grab_standoff, 0.0);
+  PlayCommand c = play.update(s.context(), point, 0.0);
+  EXPECT_TRUE(c.move.constraints.avoid_ball == false);
+  s.robot().position = Vec2(-s.arm(), 0.0);
   for (int i = 0; i < DribblePlayParams{}.grab_ticks + 1; ++i) {
     s.world.time += 0.015;
     c = play.update(s.context(), point, 0.0);
