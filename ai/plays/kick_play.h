@@ -24,7 +24,9 @@ struct KickGoal {
 
 /// Tunable parameters of the kick (defaults are Susano's choices, documented with them).
 struct KickPlayParams {
-  double shot_speed = 6.0;          // [m/s] below the rules' 6.5 with the kicker's spread
+  /// [m/s] the ball's speed off the kicker, the robot's own included: below the rules' 6.5
+  /// by two of the realistic kicker's standard deviations (0.1 m/s + 8%: 0.45 m/s at 5.5).
+  double shot_speed = 5.5;
   double min_pass_speed = 1.0;      // [m/s] a pass slower than this dies on the carpet
   double approach_distance = 0.12;  // [m] ball centre to robot front while lining up
   /// [rad] heading error at which the strike starts: the kick leaves along the heading, so

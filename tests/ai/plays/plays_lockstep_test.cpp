@@ -336,5 +336,166 @@ TEST(PlaysLockstep, PullsTheBallOutOfACornerAndOffAWall) {
   EXPECT_EQ(placed, runs);
 }
 
+/// Robot 0 shoots at the empty goal's centre from the ball `distance` [m] away along `angle`
+/// [rad] off the goal's axis, starting 0.5 m from the ball towards `approach` [rad]. True when
+/// the true ball crosses the goal line between the posts.
+struct ShotResult {
+  bool kicked = false;
+  bool goal = false;
+  double speed = 0.0;   // [m/s] as the ball left
+  double offset = 0.0;  // [m] from the goal centre where it crossed the line
+};
+
+ShotResult run_shot(std::uint64_t seed, double distance, double angle, double approach) {
+  PlayHarness h(Division::kA, kRealistic, seed);
+  const Vec2 goal_centre = h.field().goal_center(1);
+  const Vec2 ball = goal_centre + distance * unit_vector(kPi + angle);
+  h.place_ball(ball);
+  h.place_robot(0, ball + 0.5 * unit_vector(approach), approach);
+  h.settle(0.3);
+  KickPlay kick;
+  KickGoal goal;
+  goal.aim = goal_centre;
+  goal.shot = true;
+  ShotResult out;
+  Vec2 last = h.simulator().ball().position;
+  const double end = h.time() + 8.0;
+  while (h.time() < end) {
+    h.tick([&](PlayHarness& run) {
+      if (auto c = run.context(0)) {
+        PlayCommand command =
+            kick.status() == PlayStatus::kRunning ? kick.update(*c, goal) : PlayCommand{};
+        if (kick.status() != PlayStatus::kRunning) command.motion = PlayMotion::kStop;
+        run.execute(0, command);
+      }
+    });
+    for (const sim::SimEvent& e : h.events()) {
+      if (e.type == sim::SimEventType::kKick && !out.kicked) {
+        out.kicked = true;
+        out.speed = e.speed;
+        if (std::getenv("PLAYS_VERBOSE")) {
+          const auto r = h.truth(0);
+          std::printf("    kick: commanded %.2f, robot speed %.2f, left at %.2f\n",
+                      e.commanded_speed, r->velocity.norm(), e.speed);
+        }
+      }
+    }
+    const Vec2 now = h.simulator().ball().position;
+    if (last.x() < goal_centre.x() && now.x() >= goal_centre.x()) {
+      const double t = (goal_centre.x() - last.x()) / (now.x() - last.x());
+      out.offset = last.y() + t * (now.y() - last.y()) - goal_centre.y();
+      out.goal = std::abs(out.offset) < 0.5 * h.field().goal_width - h.field().ball_radius;
+      break;
+    }
+    last = now;
+  }
+  return out;
+}
+
+TEST(PlaysLockstep, ShotsFromThreeMetresGoIntoTheEmptyGoal) {
+  const double angles[] = {-0.7, -0.35, 0.0, 0.35, 0.7};
+  const double approaches[] = {kPi, 0.5 * kPi, 0.0};  // behind, beside, between ball and goal
+  int runs = 0, goals = 0, kicked = 0;
+  std::vector<double> offsets, speeds;
+  std::uint64_t seed = 500;
+  for (double a : angles) {
+    for (int s = 0; s < 2; ++s) {
+      const double approach = a + kPi + approaches[runs % 3];
+      const ShotResult r = run_shot(++seed, 3.0, a, approach);
+      ++runs;
+      goals += r.goal;
+      kicked += r.kicked;
+      if (r.kicked) {
+        offsets.push_back(std::abs(r.offset));
+        speeds.push_back(r.speed);
+      }
+      if (!r.goal || std::getenv("PLAYS_VERBOSE")) {
+        std::printf("  seed %llu angle %.2f: kicked %d goal %d offset %.3f speed %.2f\n",
+                    static_cast<unsigned long long>(seed), a, r.kicked, r.goal, r.offset, r.speed);
+      }
+    }
+  }
+  std::printf(
+      "shots from 3 m: %d runs, %d kicked, %d goals; crossing the line %.3f m from the centre "
+      "(median), %.3f m (max); speed median %.2f m/s\n",
+      runs, kicked, goals, quantile(offsets, 0.5), quantile(offsets, 1.0), quantile(speeds, 0.5));
+  EXPECT_EQ(goals, runs);
+}
+
+/// Robot 0 at `robot` [m] facing +y traps a ball rolling from `ball` [m] at `velocity` [m/s].
+bool run_rolling_trap(std::uint64_t seed, const Vec2& robot, const Vec2& ball, const Vec2& velocity,
+                      double* time) {
+  PlayHarness h(Division::kA, kRealistic, seed);
+  h.place_robot(0, robot, kPi / 2.0);
+  h.place_ball(Vec2(-5.0, -4.0));
+  h.settle(0.3);
+  h.roll_ball(ball, velocity);
+  // The tracker takes a teleported ball for a new one only after a while (a real ball is seen
+  // rolling towards the robot long before): the robot waits that long.
+  h.settle(0.5);
+  TrapPlay trap;
+  int held = 0;
+  const double begin = h.time();
+  while (h.time() < begin + 8.0) {
+    h.tick([&](PlayHarness& run) {
+      if (auto c = run.context(0)) run.execute(0, trap.update(*c, std::nullopt));
+    });
+    if (std::getenv("PLAYS_DEBUG") &&
+        std::strtoull(std::getenv("PLAYS_DEBUG"), nullptr, 10) == seed) {
+      const auto r = h.truth(0);
+      const sim::BallState b = h.simulator().ball();
+      std::printf(
+          "t %.3f ball %.3f %.3f v %.2f %.2f | r %.3f %.3f o %.2f v %.2f %.2f | st %d hold %.3f K "
+          "%d pt %.3f %.3f\n",
+          h.time(), b.position.x(), b.position.y(), b.velocity.x(), b.velocity.y(), r->position.x(),
+          r->position.y(), r->orientation, r->velocity.x(), r->velocity.y(),
+          static_cast<int>(trap.status()), true_hold_error(h, 0),
+          trap.target() ? static_cast<int>(trap.target()->kind) : -1,
+          trap.target() ? trap.target()->point.x() : 0.0,
+          trap.target() ? trap.target()->point.y() : 0.0);
+    }
+    if (trap.status() == PlayStatus::kDone && true_hold_error(h, 0) < 0.03) {
+      if (++held >= 20) {
+        *time = h.time() - begin;
+        return true;
+      }
+    } else {
+      held = 0;
+    }
+  }
+  return false;
+}
+
+TEST(PlaysLockstep, ARollingBallCrossingInFrontIsTrapped) {
+  // Balls crossing 0.3-1.2 m in front of the robot at 1.5-3 m/s, from either side, at angles.
+  int runs = 0, trapped = 0;
+  std::vector<double> times;
+  std::uint64_t seed = 600;
+  const Vec2 robot(0.0, -1.0);
+  for (double speed : {1.5, 2.2, 3.0}) {
+    for (double offset : {0.3, 0.7, 1.2}) {
+      for (double side : {-1.0, 1.0}) {
+        // Starts 4 m to the side (2.5-3.2 m when the robot starts to move), crossing the
+        // robot's front line at `offset`, slightly angled.
+        const Vec2 from(robot.x() + side * 4.0, robot.y() + offset + 0.3 * side);
+        const Vec2 to(robot.x(), robot.y() + offset);
+        const Vec2 v = speed * (to - from).normalized();
+        double t = 0.0;
+        const bool ok = run_rolling_trap(++seed, robot, from, v, &t);
+        ++runs;
+        trapped += ok;
+        if (ok) times.push_back(t);
+        if (!ok || std::getenv("PLAYS_VERBOSE")) {
+          std::printf("  seed %llu speed %.1f offset %.1f side %.0f: trapped %d in %.2f s\n",
+                      static_cast<unsigned long long>(seed), speed, offset, side, ok, t);
+        }
+      }
+    }
+  }
+  std::printf("rolling balls: %d runs, %d trapped (%.0f%%), held %.2f s after the roll (median)\n",
+              runs, trapped, 100.0 * trapped / runs, quantile(times, 0.5));
+  EXPECT_GE(trapped, 0.9 * runs);
+}
+
 }  // namespace
 }  // namespace susano::ai
