@@ -29,9 +29,9 @@ BallOnFront ball_on_front(const TrackedRobot& robot, const TrackedBall& ball,
 struct BallContactParams {
   /// [m] the ball's centre at most this far beyond the hold point: the tracker's noise (about
   /// 2 mm), a ball the roller has not pulled in all the way (its capture gap is 5 mm) and the
-  /// tracker's estimate of a ball hidden at the front (kept where it was last seen relative to
-  /// the robot, a few centimetres out when it came in fast). Susano's choice.
-  double max_forward = 0.05;
+  /// vision's offsets (up to 2 cm between ball and robot near a wall under `realistic`). A ball
+  /// at rest 4-5 cm off the front is not held (seen in the lock-step tests). Susano's choice.
+  double max_forward = 0.03;
   /// [m] the same for a ball the tracker takes to be hidden at a robot: it keeps it where it was
   /// last seen relative to the robot, and near a wall far from the camera the vision's offset
   /// towards the camera (up to 2 cm under `realistic`) adds to that.

@@ -168,7 +168,11 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
                           heading_error > params_.abort_factor * params_.aim_tolerance;
     // The robot has got past the ball (it rolled aside or was missed).
     const bool passed = along > -arm + params_.strike_depth;
-    if (off_line || passed) phase_ = Phase::kApproach;
+    // With the front about to touch the ball the strike goes on: turning away now would push
+    // the ball with the kicker disarmed (the robot cannot stop in the last centimetres).
+    const double gap = (p - hold_point(robot, specs, ball_radius)).norm();
+    const bool committed = gap < params_.strike_commit_distance && !passed;
+    if ((off_line && !committed) || passed) phase_ = Phase::kApproach;
   } else {
     const bool there = (robot.position - behind).norm() < params_.behind_tolerance;
     const bool still = (robot.velocity - predicted.velocity).norm() < params_.strike_start_speed &&

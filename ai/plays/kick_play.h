@@ -53,6 +53,8 @@ struct KickPlayParams {
   /// The strike is abandoned (back to lining up) when the heading or the ball's offset from the
   /// kick line grows beyond this multiple of aim_tolerance / lateral_tolerance.
   double abort_factor = 3.0;
+  /// [m] ... except when the front is closer to the ball than this: then it kicks.
+  double strike_commit_distance = 0.04;
   /// [m] from the behind point within which the robot counts as there (lined up, turning).
   double behind_tolerance = 0.04;
   /// [m/s] an average approach speed, to predict where a rolling ball will be when the robot

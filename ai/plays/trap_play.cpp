@@ -69,7 +69,12 @@ PlayCommand TrapPlay::hold(const PlayContext& context) const {
   command.dribbler_speed = params_.dribbler_speed;
   command.move.constraints = context.constraints;
   command.move.constraints.avoid_ball = false;
-  command.move.orientation = robot.orientation;
+  // Turn the front's centre onto the ball (one caught on the edge of the front is held
+  // loosely); a small turn, within the envelope.
+  const Vec2 to_ball = context.world.ball.position - robot.position;
+  command.move.orientation = context.world.ball.occluded || to_ball.norm() < kMinDirection
+                                 ? robot.orientation
+                                 : angle_of(to_ball);
   // Brake at brake_fraction of the pull: aim at where that brake stops the robot and cap its
   // speed a little lower every tick, so that the navigation cannot brake harder.
   const double a = params_.brake_fraction * context.specs.dribbler.max_pull_acceleration;

@@ -20,11 +20,11 @@ struct TrapPlayParams {
   /// so that the relative speed stays under the dribbler's bounce speed.
   double give_way_fraction = 0.3;
   /// [m] the ball within this distance of the front centre, and slower than the robot by
-  /// less than hold_speed, is held. Above the tracker's noise, the roller's capture gap
-  /// (5 mm) and the offset at which the tracker keeps a ball it no longer sees at a robot's
-  /// front (where it last saw it relative to the robot: a ball coming in at 0.6 m/s is seen
-  /// about 4 cm short of the front).
-  double hold_distance = 0.05;
+  /// less than hold_speed, is held: above the tracker's noise and the roller's capture gap
+  /// (5 mm). A ball the tracker takes to be hidden at the front is held within
+  /// BallContactParams::max_forward_hidden (it is kept where it was last seen relative to the
+  /// robot: a ball coming in at 0.6 m/s is last seen about 4 cm short of the front).
+  double hold_distance = 0.03;
   double hold_speed = 0.5;  // [m/s]
   /// Ticks in a row the ball must be held before the trap counts as done (one noisy tick is
   /// not a reception).

@@ -45,6 +45,7 @@ struct PassResult {
   double contact_speed = 0.0;  // [m/s] the ball's speed relative to the receiver at contact
   double heading_error = 0.0;  // [rad] of the passer's heading from the ideal line at the kick
   double robot_lateral_speed = 0.0;  // [m/s] of the passer across the ideal line at the kick
+  std::uint64_t state_hash = 0;      // the simulator's state at the end (determinism)
 };
 
 /// A pass of `distance` [m] along `angle` [rad] between robots 0 (passer, starting 0.5 m from
@@ -146,6 +147,7 @@ PassResult run_pass(std::uint64_t seed, double distance, double angle, double ap
       held_ticks = 0;
     }
   }
+  out.state_hash = h.simulator().state_hash();
   return out;
 }
 
@@ -495,6 +497,125 @@ TEST(PlaysLockstep, ARollingBallCrossingInFrontIsTrapped) {
   std::printf("rolling balls: %d runs, %d trapped (%.0f%%), held %.2f s after the roll (median)\n",
               runs, trapped, 100.0 * trapped / runs, quantile(times, 0.5));
   EXPECT_GE(trapped, 0.9 * runs);
+}
+
+TEST(PlaysLockstep, SameSeedSamePassBitForBit) {
+  const PassResult a = run_pass(7, 4.0, 1.0, 1.0 + kPi);
+  const PassResult b = run_pass(7, 4.0, 1.0, 1.0 + kPi);
+  const PassResult c = run_pass(8, 4.0, 1.0, 1.0 + kPi);
+  EXPECT_EQ(a.state_hash, b.state_hash);
+  EXPECT_DOUBLE_EQ(a.lateral_error, b.lateral_error);
+  EXPECT_NE(a.state_hash, c.state_hash);  // the realism's noise does depend on the seed
+}
+
+/// A chip from robot 0 over an opponent standing 1 m ahead on the line to robot 1, 3.5 m away,
+/// first landing `chip_distance` [m] from the kick; robot 1 traps it.
+struct ChipResult {
+  bool kicked = false;
+  bool over = true;      // the ball never touched the opponent in the way
+  double landing = 0.0;  // [m] of the first touchdown from the kick point
+  bool trapped = false;
+};
+
+ChipResult run_chip(std::uint64_t seed, double angle, double chip_distance) {
+  PlayHarness h(Division::kA, kRealistic, seed);
+  const Vec2 u = unit_vector(angle);
+  const Vec2 ball = -1.75 * u;
+  const Vec2 receive = 1.75 * u;
+  const double arm = h.specs().center_to_dribbler + h.field().ball_radius;
+  h.place_ball(ball);
+  h.place_robot(0, ball - 0.3 * u, angle);
+  h.place_robot(1, receive, angle + kPi);
+  h.place_robot(0, ball + 1.0 * u, angle + kPi, TeamColor::kYellow);
+  h.settle(0.3);
+  KickPlay kick;
+  TrapPlay trap;
+  KickGoal goal;
+  goal.aim = receive - arm * u;
+  goal.chip = true;
+  goal.chip_distance = chip_distance;
+  ChipResult out;
+  Vec2 kick_point = Vec2::Zero();
+  bool airborne = false, landed = false;
+  double last_vz = 0.0;
+  int held = 0;
+  const double end = h.time() + 10.0;
+  while (h.time() < end) {
+    h.tick([&](PlayHarness& run) {
+      if (auto c0 = run.context(0)) {
+        PlayCommand c =
+            kick.status() == PlayStatus::kRunning ? kick.update(*c0, goal) : PlayCommand{};
+        if (kick.status() != PlayStatus::kRunning) c.motion = PlayMotion::kStop;
+        run.execute(0, c);
+      }
+      if (auto c1 = run.context(1)) run.execute(1, trap.update(*c1, receive));
+    });
+    for (const sim::SimEvent& e : h.events()) {
+      if (e.type == sim::SimEventType::kKick && !out.kicked) {
+        out.kicked = true;
+        kick_point = e.position;
+      }
+    }
+    const sim::BallState b = h.simulator().ball();
+    if (std::getenv("PLAYS_DEBUG") &&
+        std::strtoull(std::getenv("PLAYS_DEBUG"), nullptr, 10) == seed) {
+      const auto r0 = h.truth(0);
+      const auto r1 = h.truth(1);
+      const TrackedBall& tb = h.world().ball;
+      std::printf(
+          "t %.3f ball %.3f %.3f z %.3f v %.2f %.2f | tb %.3f %.3f fly %d occ %d vis %d | p0 %.3f "
+          "%.3f o %.2f k %d st %d | p1 %.3f %.3f o %.2f st %d\n",
+          h.time(), b.position.x(), b.position.y(), b.z, b.velocity.x(), b.velocity.y(),
+          tb.position.x(), tb.position.y(), tb.flying, tb.occluded, tb.visible, r0->position.x(),
+          r0->position.y(), r0->orientation, kick.striking(), static_cast<int>(kick.status()),
+          r1->position.x(), r1->position.y(), r1->orientation, static_cast<int>(trap.status()));
+    }
+    const auto blocker = h.truth(0, TeamColor::kYellow);
+    if (blocker && blocker->touching_ball) out.over = false;
+    if (out.kicked && !landed) {
+      // The first touchdown: the ball comes down and goes up again (or stays down) between two
+      // ticks; interpolated back to the ground from its vertical speed.
+      if (b.z > 0.02) airborne = true;
+      if (airborne && (b.z <= 0.0 || (last_vz < 0.0 && b.vz > 0.0))) {
+        landed = true;
+        const double back = b.vz > 0.0 ? b.z / b.vz : 0.0;  // [s] since the bounce
+        out.landing = (b.position - back * b.velocity - kick_point).norm();
+      }
+      last_vz = b.vz;
+    }
+    if (trap.status() == PlayStatus::kDone && true_hold_error(h, 1) < 0.03) {
+      if (++held >= 20) {
+        out.trapped = true;
+        break;
+      }
+    } else {
+      held = 0;
+    }
+  }
+  return out;
+}
+
+TEST(PlaysLockstep, ChipsOverAnOpponentAndAreTrapped) {
+  int runs = 0, over = 0, trapped = 0;
+  std::vector<double> errors;
+  std::uint64_t seed = 700;
+  const double chip_distance = 2.0;
+  for (double angle : {0.2, 1.4, 2.6, 3.8, 5.0}) {
+    const ChipResult r = run_chip(++seed, angle, chip_distance);
+    ++runs;
+    over += r.kicked && r.over;
+    trapped += r.trapped;
+    if (r.kicked) errors.push_back(std::abs(r.landing - chip_distance));
+    std::printf("  chip seed %llu angle %.1f: kicked %d over %d landed at %.2f m trapped %d\n",
+                static_cast<unsigned long long>(seed), angle, r.kicked, r.over, r.landing,
+                r.trapped);
+  }
+  std::printf(
+      "chips of 2 m over an opponent 1 m ahead: %d runs, %d over, %d trapped; landing "
+      "error median %.2f m, max %.2f m\n",
+      runs, over, trapped, quantile(errors, 0.5), quantile(errors, 1.0));
+  EXPECT_EQ(over, runs);
+  EXPECT_GE(trapped, runs - 1);
 }
 
 }  // namespace
