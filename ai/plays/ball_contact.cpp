@@ -4,6 +4,12 @@
 
 namespace susano::ai {
 
+namespace {
+/// [m] a ball lower than this is on the ground whatever its flying mark says: above the
+/// vision's height noise (the ball phase estimator's flying_height).
+constexpr double kGroundHeight = 0.02;
+}  // namespace
+
 Vec2 hold_point(const TrackedRobot& robot, const RobotSpecs& specs, double ball_radius) {
   return robot.position + (specs.center_to_dribbler + ball_radius) * unit_vector(robot.orientation);
 }
@@ -27,12 +33,16 @@ BallOnFront ball_on_front(const TrackedRobot& robot, const TrackedBall& ball,
 
 bool ball_on_dribbler(const TrackedRobot& robot, const TrackedBall& ball, const RobotSpecs& specs,
                       double ball_radius, const BallContactParams& params) {
-  if (!ball.visible || ball.flying) return false;
+  if (!ball.visible || (ball.flying && ball.z > kGroundHeight)) return false;
   const BallOnFront b = ball_on_front(robot, ball, specs, ball_radius);
   const double half_width = 0.5 * specs.dribbler_width() * params.lateral_fraction;
   const double max_forward = ball.occluded ? params.max_forward_hidden : params.max_forward;
   return b.forward <= max_forward && b.forward >= -params.max_behind &&
          std::abs(b.lateral) <= half_width && b.relative_speed <= params.max_relative_speed;
+}
+
+bool ball_in_flight(const WorldState& world) {
+  return world.ball.flying && world.ball.landing_time > world.time;
 }
 
 }  // namespace susano::ai

@@ -49,4 +49,9 @@ struct BallContactParams {
 bool ball_on_dribbler(const TrackedRobot& robot, const TrackedBall& ball, const RobotSpecs& specs,
                       double ball_radius, const BallContactParams& params = {});
 
+/// True while the tracked ball is in the air and still to land: a ball marked flying whose
+/// landing time has passed is taken to be on the ground (the tracker can keep the mark on a
+/// chipped ball that has come to rest).
+bool ball_in_flight(const WorldState& world);
+
 }  // namespace susano::ai

@@ -117,7 +117,7 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
   // (Right after a strike a fast ball may still turn out to be the kick: wait for the window.)
   // (A ball the tracker takes to be hidden at the front moves with the robot: its speed is
   // the robot's, not a reason to give up.)
-  if (!ball.visible || ball.flying ||
+  if (!ball.visible || ball_in_flight(context.world) ||
       (phase_ != Phase::kStrike && !armed_recently && !ball.occluded &&
        ball.velocity.norm() > params_.max_ball_speed_to_kick)) {
     status_ = PlayStatus::kFailed;

@@ -216,7 +216,9 @@ PlayCommand TrapPlay::update(const PlayContext& context, std::optional<Vec2> rec
     command.move.orientation = robot.orientation;
     return command;
   }
-  if (ball.flying) {
+  if (ball_in_flight(context.world)) {
+    // A chip on its way (to be met where it lands, then like any other ball).
+    ball_came_ = true;
     // Meet it where it lands, facing it.
     PlayCommand command = base_command(context, params_.dribbler_speed);
     const Vec2 from = ball.landing_point - ball.position;

@@ -564,11 +564,12 @@ ChipResult run_chip(std::uint64_t seed, double angle, double chip_distance) {
       const TrackedBall& tb = h.world().ball;
       std::printf(
           "t %.3f ball %.3f %.3f z %.3f v %.2f %.2f | tb %.3f %.3f fly %d occ %d vis %d | p0 %.3f "
-          "%.3f o %.2f k %d st %d | p1 %.3f %.3f o %.2f st %d\n",
+          "%.3f o %.2f k %d st %d | p1 %.3f %.3f o %.2f st %d lt %.2f z %.3f\n",
           h.time(), b.position.x(), b.position.y(), b.z, b.velocity.x(), b.velocity.y(),
           tb.position.x(), tb.position.y(), tb.flying, tb.occluded, tb.visible, r0->position.x(),
           r0->position.y(), r0->orientation, kick.striking(), static_cast<int>(kick.status()),
-          r1->position.x(), r1->position.y(), r1->orientation, static_cast<int>(trap.status()));
+          r1->position.x(), r1->position.y(), r1->orientation, static_cast<int>(trap.status()),
+          tb.landing_time, tb.z);
     }
     const auto blocker = h.truth(0, TeamColor::kYellow);
     if (blocker && blocker->touching_ball) out.over = false;
@@ -615,7 +616,7 @@ TEST(PlaysLockstep, ChipsOverAnOpponentAndAreTrapped) {
       "error median %.2f m, max %.2f m\n",
       runs, over, trapped, quantile(errors, 0.5), quantile(errors, 1.0));
   EXPECT_EQ(over, runs);
-  EXPECT_GE(trapped, runs - 1);
+  EXPECT_EQ(trapped, runs);
 }
 
 }  // namespace

@@ -178,7 +178,11 @@ TEST(KickPlay, DoneWhenTheBallLeavesFailedWhenItIsFastFlyingOrGone) {
     Scene f;
     f.robot().position = Vec2(-1.0, 0.0);
     f.set_ball(Vec2(0.0, 0.0), what == 0 ? Vec2(2.0, 0.0) : Vec2::Zero());
-    if (what == 1) f.world.ball.flying = true;
+    if (what == 1) {
+      f.world.ball.flying = true;
+      f.world.ball.z = 0.2;
+      f.world.ball.landing_time = 0.5;
+    }
     if (what == 2) f.world.ball.visible = false;
     p.update(f.context(), goal);
     EXPECT_EQ(p.status(), PlayStatus::kFailed) << what;
