@@ -50,6 +50,10 @@ void DribblePlay::reset() {
   on_ticks_ = 0;
   off_ticks_ = 0;
   grab_ticks_ = 0;
+  seen_ = false;
+  last_seen_ = TrackedBall{};
+  stall_anchor_ = Vec2::Zero();
+  stall_since_ = 0.0;
   approaching_ = false;
   heading_ = 0.0;
   cap_ = 0.0;
@@ -193,6 +197,20 @@ PlayCommand DribblePlay::update(const PlayContext& context, const Vec2& point, d
     ball.visible = true;
     ball.occluded = true;
   }
+  // Driving onto it, a ball the tracker stops seeing (it forgets a hidden ball after
+  // max_occlusion, while the robot holds it against a wall) is where it was last seen.
+  if (phase_ == Phase::kGrab && approaching_ && !ball.visible && seen_) ball = last_seen_;
+  if (ball.visible) {
+    last_seen_ = ball;
+    seen_ = true;
+  }
+  // The robot stalled: it has not moved for a while although driving onto the ball (the
+  // tracker's velocity of our robots follows the commands, so it does not show a stall).
+  if ((robot.position - stall_anchor_).norm() > params_.stall_distance) {
+    stall_anchor_ = robot.position;
+    stall_since_ = now;
+  }
+  const bool stalled = now - stall_since_ >= params_.stall_time;
   const bool on = ball_on_dribbler(robot, ball, specs, ball_radius);
   on_ticks_ = on ? on_ticks_ + 1 : 0;
   off_ticks_ = on ? 0 : off_ticks_ + 1;
@@ -224,9 +242,7 @@ PlayCommand DribblePlay::update(const PlayContext& context, const Vec2& point, d
     }
     // Taken: on the front while driving onto it, and either pressed in or the robot stopped
     // against it (near a wall the vision's offsets leave a centimetre or two of doubt).
-    const bool taken =
-        on && approaching_ &&
-        (front.forward < params_.grab_forward || robot.velocity.norm() < params_.settle_speed);
+    const bool taken = on && approaching_ && (front.forward < params_.grab_forward || stalled);
     grab_ticks_ = taken ? grab_ticks_ + 1 : 0;
     if (grab_ticks_ >= params_.grab_ticks) {
       phase_ = Phase::kCarry;

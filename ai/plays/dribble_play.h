@@ -36,6 +36,10 @@ struct DribblePlayParams {
   /// [m] the ball counts as taken once it is within this of the hold point (or the robot has
   /// stopped against it): the standoff (grab_standoff) is well outside it.
   double grab_forward = 0.02;
+  /// The robot counts as stopped against the ball when it has moved less than stall_distance
+  /// [m] in stall_time [s] while driving onto it.
+  double stall_distance = 0.005;
+  double stall_time = 0.15;
   int lost_ticks = 10;
   /// [m] a ball closer than this to a wall is first pulled out backwards, without turning,
   /// until it is this far from the walls: a robot needs its radius (0.09) plus room to turn.
@@ -80,15 +84,19 @@ class DribblePlay {
   DribblePlayParams params_;
   PlayStatus status_ = PlayStatus::kRunning;
   Phase phase_ = Phase::kGrab;
-  int on_ticks_ = 0;          // ticks in a row with the ball on the dribbler
-  int off_ticks_ = 0;         // ticks in a row without
-  int grab_ticks_ = 0;        // ticks in a row with the ball taken while grabbing
-  bool approaching_ = false;  // lined up, driving onto the ball
-  double heading_ = 0.0;      // [rad] the heading commanded while carrying
-  double cap_ = 0.0;          // [m/s] the speed allowed while carrying
-  double released_at_ = 0.0;  // [s] when the dribbler was switched off
-  double last_time_ = -1.0;   // [s] of the last update
-  double dt_ = 0.0;           // [s] since the update before
+  int on_ticks_ = 0;                  // ticks in a row with the ball on the dribbler
+  int off_ticks_ = 0;                 // ticks in a row without
+  int grab_ticks_ = 0;                // ticks in a row with the ball taken while grabbing
+  TrackedBall last_seen_;             // the last visible ball
+  bool seen_ = false;                 // last_seen_ is set
+  Vec2 stall_anchor_ = Vec2::Zero();  // [m] where the robot was when it last moved
+  double stall_since_ = 0.0;          // [s] since when it has not moved
+  bool approaching_ = false;          // lined up, driving onto the ball
+  double heading_ = 0.0;              // [rad] the heading commanded while carrying
+  double cap_ = 0.0;                  // [m/s] the speed allowed while carrying
+  double released_at_ = 0.0;          // [s] when the dribbler was switched off
+  double last_time_ = -1.0;           // [s] of the last update
+  double dt_ = 0.0;                   // [s] since the update before
 };
 
 }  // namespace susano::ai
