@@ -54,8 +54,8 @@ TEST(ScenarioFile, AGoodFileResolvesFieldRealismControllersAndScripts) {
   const Scenario s = parse(kGood);
   EXPECT_EQ(s.file.name(), "good");
   EXPECT_EQ(s.field.division, Division::kB);
-  EXPECT_DOUBLE_EQ(s.realism.ball_noise, 0.002);
-  EXPECT_GT(s.realism.missing_ball, 0.0) << "the realistic preset under the setting";
+  EXPECT_DOUBLE_EQ(s.realism.vision.ball_noise, 0.002);
+  EXPECT_GT(s.realism.vision.missing_ball, 0.0) << "the realistic preset under the setting";
   ASSERT_NE(s.blue.controller, nullptr);
   EXPECT_EQ(s.blue.controller->name, "wall");
   ASSERT_EQ(s.blue.settings.size(), 1u);

@@ -350,11 +350,11 @@ TEST(MatchRealism, TheCamerasOverlapAsTheRealismSays) {
   Match match(config, blue, yellow);
   // Division B: two cameras split at x = 0; each reaches 1 m past it.
   ASSERT_EQ(match.vision().cameras().size(), 2u);
-  EXPECT_NEAR(match.vision().cameras()[0].region.x_max, 1.0, 1e-9);
-  EXPECT_NEAR(match.vision().cameras()[1].region.x_min, -1.0, 1e-9);
+  EXPECT_NEAR(match.vision().cameras()[0].region.max.x(), 1.0, 1e-9);
+  EXPECT_NEAR(match.vision().cameras()[1].region.min.x(), -1.0, 1e-9);
   MatchConfig ideal = short_match(0.1, 1);
   Match none(ideal, blue, yellow);
-  EXPECT_NEAR(none.vision().cameras()[0].region.x_max, 0.15, 1e-9);
+  EXPECT_NEAR(none.vision().cameras()[0].region.max.x(), 0.15, 1e-9);
 }
 
 }  // namespace

@@ -553,8 +553,7 @@ TEST(Vision, ObjectsWithNonFinitePositionsAreNotReported) {
 Camera overhead_camera(const FieldGeometry& field) {
   Camera camera = default_cameras(field, Division::kB)[0];
   camera.position = {0.0, 0.0, 4.0};
-  camera.region = {-field.carpet_half_length(), field.carpet_half_length(),
-                   -field.carpet_half_width(), field.carpet_half_width()};
+  camera.region = field.playing_area();
   camera.principal_point = {camera.image_width / 2.0, camera.image_height / 2.0};
   return camera;
 }

@@ -13,13 +13,13 @@
 #include "sim/packet_buffer.h"
 #include "sim/simulator.h"
 #include "sim/vision.h"
-#include "sim/vision_realism.h"
+#include "sim/realism.h"
 
 namespace susano::ai::testing {
 
 struct LockstepSetup {
   Division division = Division::kA;
-  sim::VisionRealism realism = sim::realism_presets::none();
+  sim::VisionRealism realism = sim::realism_presets::none().vision;
   std::uint64_t seed = 1;
   int steps_per_tick = 3;  // 3 x 5 ms: the match's 66.7 Hz
   DetectionWorldParams tracking;

@@ -10,6 +10,7 @@
 #include "ai/tracking/tracker.h"
 #include "common/observation.h"
 #include "sim/packet_buffer.h"
+#include "sim/realism.h"
 #include "sim/simulator.h"
 #include "sim/vision.h"
 

@@ -10,7 +10,7 @@
 #include "common/ids.h"
 
 #include "ai/tracking/tracker_params.h"
-#include "sim/vision_realism.h"
+#include "sim/realism.h"
 
 namespace susano::ai::test {
 

@@ -13,7 +13,7 @@ namespace {
 
 using namespace test;
 
-const sim::VisionRealism kRealistic = sim::realism_presets::realistic();
+const sim::VisionRealism kRealistic = sim::realism_presets::realistic().vision;
 
 void print(const char* what, const RollingBallResult& r) {
   std::printf(

@@ -557,7 +557,7 @@ void drive_teams(test::TrackerHarness& h) {
 }
 
 TEST(Tracker, AllocatesNothingPerTick) {
-  test::TrackerHarness h(Division::kA, sim::realism_presets::realistic(), 3);
+  test::TrackerHarness h(Division::kA, sim::realism_presets::realistic().vision, 3);
   place_teams(h);
   h.place_ball(Vec2(0.0, 0.0));
   // Warm up: every buffer reaches its size, a geometry packet and a kick have been seen.
@@ -584,7 +584,7 @@ TEST(Tracker, AllocatesNothingPerTick) {
 TEST(Tracker, FeedsThePossessionFinderAndTheLinearPrediction) {
   // The seed's modules read the tracked world: a ball on our robot's dribbler is ours, and a
   // crossing opponent's eq. (13) prediction lands where it will be.
-  test::TrackerHarness h(Division::kB, sim::realism_presets::realistic(), 21);
+  test::TrackerHarness h(Division::kB, sim::realism_presets::realistic().vision, 21);
   const RobotId ours{TeamColor::kBlue, 0}, theirs{TeamColor::kYellow, 1};
   h.place_robot(ours, Vec2(-1.0, 0.0), 0.0);
   h.place_robot(theirs, Vec2(-3.0, 2.0), 0.0);
@@ -605,7 +605,7 @@ TEST(Tracker, FeedsThePossessionFinderAndTheLinearPrediction) {
 
 TEST(Tracker, SameFramesSameWorld) {
   auto run = [] {
-    test::TrackerHarness h(Division::kA, sim::realism_presets::realistic(), 9);
+    test::TrackerHarness h(Division::kA, sim::realism_presets::realistic().vision, 9);
     place_teams(h);
     h.place_ball(Vec2(0.0, 0.0));
     std::vector<double> values;
