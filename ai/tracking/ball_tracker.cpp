@@ -184,7 +184,9 @@ BallReport BallTracker::report(const BallContext& context, double t,
   if (occlusion_ && unseen > p.occlusion_after && robots[occlusion_->robot].present) {
     const RobotEstimate& robot = robots[occlusion_->robot].estimate;
     out.occluded = true;
-    out.visible = unseen <= p.max_occlusion;
+    // A robot of ours that reports the ball on its dribbler holds it however long the cameras
+    // miss it (a ball at the dribbler is often hidden by the robot's body).
+    out.visible = unseen <= p.max_occlusion || robots[occlusion_->robot].ball_contact;
     out.estimate.position = robot.position + rotate(occlusion_->offset, robot.orientation);
     out.estimate.velocity = robot.velocity;
     return out;

@@ -21,12 +21,15 @@ namespace susano::ai {
 struct RobotSlot {
   bool present = false;  // tracked now
   RobotEstimate estimate;
+  /// Our robot's latest radio report says the ball touches its dribbler (light barrier).
+  bool ball_contact = false;
 };
 
 /// The ball as the tracker reports it (field frame).
 struct BallReport {
   bool known = false;     // some ball track has been chosen once
   bool visible = false;   // seen within visible_timeout, or hidden by a robot within max_occlusion
+                          // (or for as long as that robot reports the ball on its dribbler)
   bool occluded = false;  // not seen, assumed at a robot (moving with it)
   BallTrackEstimate estimate;
   double last_seen = 0.0;  // [s] capture time of the latest detection of the chosen track

@@ -115,12 +115,14 @@ void Tracker::process_frames(const Observation& observation) {
   robots_.finish_tick(params_.robot, *latest_capture_);
   robots_.estimate(params_.robot, *latest_capture_, at_capture_, &commands_, world_.own_color,
                    params_.commands);
+  mark_ball_contact(at_capture_);
   balls_.select(context, *latest_capture_, at_capture_, world_.field.max_robot_radius);
 }
 
 void Tracker::write_objects(double t, std::span<RobotSlot> robots, WorldState& out) const {
   out.time = t;
   robots_.estimate(params_.robot, t, robots, &commands_, out.own_color, params_.commands);
+  mark_ball_contact(robots);
   out.ours.clear();
   out.theirs.clear();
   for (TeamColor team : kTeamColors) {
@@ -166,8 +168,18 @@ void Tracker::predict(double t, WorldState& out) const {
   write_objects(t, robots, out);
 }
 
+void Tracker::mark_ball_contact(std::span<RobotSlot> robots) const {
+  for (std::uint32_t id = 0; id <= kMaxRobotId; ++id) {
+    robots[RobotTracker::slot(world_.own_color, id)].ball_contact = ball_contact_[id];
+  }
+}
+
 const WorldState& Tracker::update(const Observation& observation) {
   frame_ = TeamFrame(observation.own_goal_on_positive_x);
+  if (observation.own_color != world_.own_color) ball_contact_.fill(false);
+  for (const RobotFeedback& report : observation.feedback) {
+    if (report.id <= kMaxRobotId) ball_contact_[report.id] = report.dribbler_ball_contact;
+  }
   read_geometry(observation);
   read_referee(observation);
   process_frames(observation);

@@ -72,6 +72,8 @@ class Tracker {
   void process_frames(const Observation& observation);
   void write_objects(double t, std::span<RobotSlot> robots, WorldState& out) const;
   BallContext ball_context() const;
+  /// Marks our robots whose latest report says the ball is on the dribbler.
+  void mark_ball_contact(std::span<RobotSlot> robots) const;
 
   TrackerParams params_;
   WorldState world_;
@@ -87,6 +89,8 @@ class Tracker {
   std::vector<const SSL_DetectionFrame*> frames_;             // this tick's, in capture order
   std::array<RobotSlot, RobotTracker::kSlots> at_capture_{};  // robots at the newest capture
   std::array<RobotSlot, RobotTracker::kSlots> at_now_{};      // robots at the observation time
+  /// Per id of ours: the latest report's dribbler_ball_contact (a lost report keeps the last).
+  std::array<bool, kRobotIdsPerTeam> ball_contact_{};
   std::optional<double> latest_capture_;  // [s] newest capture time used (observation clock)
   // The last geometry packet read, serialised: a packet with the same bytes (SSL-Vision sends
   // the same one every second or so) is not read again, which would allocate.

@@ -115,7 +115,8 @@ struct BallFilterParams {
   double occlusion_after = 0.05;
   /// [m] ... when its centre was within this distance of the robot's hull.
   double occlusion_distance = 0.05;
-  /// [s] ... for at most this long; afterwards it is no longer visible.
+  /// [s] ... for at most this long; afterwards it is no longer visible, unless the robot is ours
+  /// and reports the ball on its dribbler.
   double max_occlusion = 1.0;
   /// [s] an unseen ball is extrapolated at most this far (with the ball model's deceleration).
   double max_extrapolation = 1.0;

@@ -25,6 +25,7 @@ susano_add_test(NAME ai_navigation_tests
     navigation/path_planner_test.cpp
     navigation/trajectory_test.cpp
   LIBS susano_ai susano_sim)
+target_include_directories(ai_navigation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The tracker (ai/tracking): filters, ball choice, chips, delay (unit tests on synthetic frames),
 # and measured against the simulator's ground truth under realistic vision (lock-step).
 susano_add_test(NAME ai_tracker_tests

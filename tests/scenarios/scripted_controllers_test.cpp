@@ -2,6 +2,7 @@
 // the referee's situations, from observations written by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenario_test_util.h"
@@ -44,7 +45,11 @@ double speed(const GlobalVelocity& v) {
 // --------------------------------------------------------------------------------
 
 TEST(ControllerRegistry, MakesEveryNamedControllerAndNothingElse) {
-  ASSERT_EQ(controller_names().size(), 2u);
+  ASSERT_EQ(controller_names().size(), default_controllers().controllers().size());
+  EXPECT_NE(std::find(controller_names().begin(), controller_names().end(), "idle"),
+            controller_names().end());
+  EXPECT_NE(std::find(controller_names().begin(), controller_names().end(), "chaser"),
+            controller_names().end());
   for (const std::string_view name : controller_names()) {
     const auto controller = make_controller(name, TeamColor::kYellow);
     ASSERT_NE(controller, nullptr) << name;

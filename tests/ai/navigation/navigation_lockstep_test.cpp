@@ -12,6 +12,7 @@
 #include "ai/navigation/navigation_geometry.h"
 #include "ai/navigation/navigator.h"
 #include "lockstep.h"
+#include "realistic_vision.h"
 
 namespace susano::ai {
 namespace {
@@ -148,7 +149,7 @@ TEST(NavigationLockstep, FourMetresStopWithinTwoCentimetresWithoutOvershoot) {
 
 TEST(NavigationLockstep, FourMetresWithRealisticVision) {
   LockstepSetup setup;
-  setup.realism = sim::realism_presets::realistic().vision;
+  setup.realism = susano::ai::testing::realistic_vision_calibrated();
   setup.tracking.window = 4;
   // Near the target, 1.3 mm of noise makes commands of a few cm/s either way until the robot
   // holds: no swing above 5 cm/s.
@@ -289,7 +290,8 @@ TEST(NavigationLockstep, ElevenRobotsCrossThroughStandingOpponentsWithoutContact
 TEST(NavigationLockstep, ElevenRobotsCrossWithRealisticVision) {
   // Noise (1.3 mm, 0.01 rad), 2 % missed robot detections and the same 35 ms delay; the test
   // adapter averages over four detections.
-  const CrossingResult r = run_crossing(sim::realism_presets::realistic().vision, 4, 12.0);
+  const CrossingResult r =
+      run_crossing(susano::ai::testing::realistic_vision_calibrated(), 4, 12.0);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GT(r.min_distance, 0.19);
   EXPECT_EQ(r.arrived, 11);
@@ -300,7 +302,7 @@ TEST(NavigationLockstep, ElevenRobotsCrossWithRealisticVision) {
 }
 
 TEST(NavigationLockstep, TheSameRunTwiceEndsTheSameBitForBit) {
-  const sim::VisionRealism realism = sim::realism_presets::realistic().vision;
+  const sim::VisionRealism realism = susano::ai::testing::realistic_vision_calibrated();
   const CrossingResult a = run_crossing(realism, 4, 2.0, 7);
   const CrossingResult b = run_crossing(realism, 4, 2.0, 7);
   EXPECT_EQ(a.state_hash, b.state_hash);
@@ -311,7 +313,8 @@ TEST(NavigationLockstep, TheSameRunTwiceEndsTheSameBitForBit) {
 TEST(NavigationLockstep, ElevenRobotsCrossWithRealisticVisionOverSeeds) {
   // Other draws of the noise and the missed detections: the same results.
   for (std::uint64_t seed = 2; seed <= 4; ++seed) {
-    const CrossingResult r = run_crossing(sim::realism_presets::realistic().vision, 4, 12.0, seed);
+    const CrossingResult r =
+        run_crossing(susano::ai::testing::realistic_vision_calibrated(), 4, 12.0, seed);
     EXPECT_EQ(r.collisions, 0) << "seed " << seed;
     EXPECT_GT(r.min_distance, 0.19) << "seed " << seed;
     EXPECT_EQ(r.arrived, 11) << "seed " << seed;

@@ -93,6 +93,13 @@ const Observation& TrackerHarness::advance() {
 
   observation_.time = t;
   observation_.geometry_is_new = false;
+  // Every blue robot reports whether the ball is on its dribbler, as over a lossless radio.
+  observation_.feedback.clear();
+  for (const sim::RobotState& r : simulator_.robots()) {
+    if (r.id.team == TeamColor::kBlue) {
+      observation_.feedback.push_back(RobotFeedback{r.id.id, r.dribbler_ball_contact});
+    }
+  }
   std::size_t frames = 0;
   for (const SSL_WrapperPacket& packet : delivered_.packets()) frames += packet.has_detection();
   observation_.detections.resize(frames);

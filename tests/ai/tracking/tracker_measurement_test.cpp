@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "realistic_vision.h"
 #include "tracker_measurement.h"
 
 namespace susano::ai {
@@ -13,7 +14,7 @@ namespace {
 
 using namespace test;
 
-const sim::VisionRealism kRealistic = sim::realism_presets::realistic().vision;
+const sim::VisionRealism kRealistic = susano::ai::testing::realistic_vision_calibrated();
 
 void print(const char* what, const RollingBallResult& r) {
   std::printf(
@@ -28,6 +29,16 @@ TEST(TrackerMeasurement, RollingBall) {
   print("rolling ball", r);
   EXPECT_GT(r.position.count(), 500);
   EXPECT_LE(r.position.rms(), 0.005);
+  EXPECT_LE(r.velocity.rms(), 0.1);
+}
+
+TEST(TrackerMeasurement, RollingBallUnderTheWholePresetIsOffByTheCalibrationOnly) {
+  // With the preset's miscalibrated cameras every detection is shifted by object_position_offset;
+  // the tracker's own error stays on top of it.
+  const sim::VisionRealism whole = sim::realism_presets::realistic().vision;
+  const RollingBallResult r = measure_rolling_ball(TrackerParams{}, whole);
+  print("rolling ball, whole realistic preset", r);
+  EXPECT_LE(r.position.rms(), whole.object_position_offset + 0.005);
   EXPECT_LE(r.velocity.rms(), 0.1);
 }
 

@@ -16,6 +16,7 @@
 #include "allocation_counter.h"
 #include "common/field_geometry_proto.h"
 #include "common/geometry.h"
+#include "realistic_vision.h"
 #include "synthetic_vision.h"
 #include "tracker_harness.h"
 
@@ -56,6 +57,7 @@ class Scene {
     if (first_) g = geometry();
     first_ = false;
     last_ = observation(t + delay_, {frame.frame()}, g, flipped);
+    last_.feedback = feedback;
     return tracker.update(last_);
   }
   const WorldState& tick_frames(double observed, std::vector<SSL_DetectionFrame> frames) {
@@ -67,6 +69,7 @@ class Scene {
   }
 
   Tracker tracker;
+  std::vector<RobotFeedback> feedback;  // our robots' reports, sent with every observation
 
  private:
   double delay_;
@@ -352,6 +355,34 @@ TEST(Tracker, TheBallAfterAKick) {
   }
 }
 
+TEST(Tracker, ABallOurRobotReportsOnItsDribblerStaysVisible) {
+  // As below, but the robot reports the ball at its dribbler: hidden from the cameras for far
+  // longer than max_occlusion, the ball is still known, at the robot's front; once the reports
+  // stop saying so, it is not.
+  Scene scene;
+  const Vec2 offset(kDribbler + kRadius, 0.0);
+  int i = 0;
+  for (; i < 40; ++i) {
+    scene.tick(i * kFrame, [&](FrameBuilder& f) {
+      f.robot(TeamColor::kBlue, 0, Vec2::Zero(), 0.0);
+      f.ball(offset);
+    });
+  }
+  scene.feedback = {RobotFeedback{0, true}};
+  const double hidden_for = 3.0 * TrackerParams{}.ball.max_occlusion;
+  for (const int end = i + static_cast<int>(hidden_for / kFrame); i < end; ++i) {
+    scene.tick(i * kFrame,
+               [&](FrameBuilder& f) { f.robot(TeamColor::kBlue, 0, Vec2::Zero(), 0.0); });
+  }
+  const WorldState& w = scene.tracker.world();
+  EXPECT_TRUE(w.ball.occluded);
+  EXPECT_TRUE(w.ball.visible);
+  EXPECT_LT((w.ball.position - offset).norm(), 0.01);
+  scene.feedback = {RobotFeedback{0, false}};
+  scene.tick(i * kFrame, [&](FrameBuilder& f) { f.robot(TeamColor::kBlue, 0, Vec2::Zero(), 0.0); });
+  EXPECT_FALSE(scene.tracker.world().ball.visible);
+}
+
 TEST(Tracker, ABallHiddenByARobotMovesWithIt) {
   Scene scene;
   const Vec2 offset(kDribbler + kRadius, 0.0);
@@ -557,7 +588,7 @@ void drive_teams(test::TrackerHarness& h) {
 }
 
 TEST(Tracker, AllocatesNothingPerTick) {
-  test::TrackerHarness h(Division::kA, sim::realism_presets::realistic().vision, 3);
+  test::TrackerHarness h(Division::kA, susano::ai::testing::realistic_vision_calibrated(), 3);
   place_teams(h);
   h.place_ball(Vec2(0.0, 0.0));
   // Warm up: every buffer reaches its size, a geometry packet and a kick have been seen.
@@ -583,8 +614,11 @@ TEST(Tracker, AllocatesNothingPerTick) {
 
 TEST(Tracker, FeedsThePossessionFinderAndTheLinearPrediction) {
   // The seed's modules read the tracked world: a ball on our robot's dribbler is ours, and a
-  // crossing opponent's eq. (13) prediction lands where it will be.
-  test::TrackerHarness h(Division::kB, sim::realism_presets::realistic().vision, 21);
+  // crossing opponent's eq. (13) prediction lands where it will be. The ball is never hidden
+  // here: ABallOurRobotReportsOnItsDribblerStaysVisible is about that.
+  sim::VisionRealism realism = susano::ai::testing::realistic_vision_calibrated();
+  realism.invisible_ball = false;
+  test::TrackerHarness h(Division::kB, realism, 21);
   const RobotId ours{TeamColor::kBlue, 0}, theirs{TeamColor::kYellow, 1};
   h.place_robot(ours, Vec2(-1.0, 0.0), 0.0);
   h.place_robot(theirs, Vec2(-3.0, 2.0), 0.0);
@@ -605,7 +639,7 @@ TEST(Tracker, FeedsThePossessionFinderAndTheLinearPrediction) {
 
 TEST(Tracker, SameFramesSameWorld) {
   auto run = [] {
-    test::TrackerHarness h(Division::kA, sim::realism_presets::realistic().vision, 9);
+    test::TrackerHarness h(Division::kA, susano::ai::testing::realistic_vision_calibrated(), 9);
     place_teams(h);
     h.place_ball(Vec2(0.0, 0.0));
     std::vector<double> values;
