@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ai/plays/ball_contact.h"
 
@@ -14,6 +15,14 @@ constexpr std::string_view kShotName = "Shoot_kick";
 
 /// [m] below this the aim is on the ball: the kick line is the robot's heading.
 constexpr double kMinAimDistance = 1e-3;
+/// [m/s] the strike speed used to predict the ball's motion until contact is at least this
+/// (a zero strike speed would predict forever; max_lead_time caps the prediction anyway).
+constexpr double kMinStrikeSpeed = 1e-3;
+/// sin(2a) below which a chip angle a is taken as flat or vertical (under 0.03 degrees off).
+constexpr double kMinChipSin2a = 1e-3;
+/// The net kick speed never falls below this fraction of min_pass_speed: a robot faster than
+/// the kick wanted still fires its kicker (a zero speed would disarm it).
+constexpr double kMinNetKickFraction = 0.5;
 
 /// The chip's 3D speed [m/s] at `angle` [rad] that first lands `distance` [m] away when the
 /// kicker adds the robot's `robot_speed` [m/s] along the kick to the horizontal speed: with
@@ -23,6 +32,8 @@ double chip_speed_with_robot(double distance, double angle, double robot_speed, 
   const double s = std::sin(angle);
   const double c = std::cos(angle);
   const double a = 2.0 * s * c;
+  // Flat or vertical, no speed lands anywhere: the caller caps it at the kicker's limit.
+  if (!(a > kMinChipSin2a)) return std::numeric_limits<double>::infinity();
   const double b = 2.0 * s * robot_speed;
   const double disc = b * b + 4.0 * a * distance * gravity;
   return (-b + std::sqrt(disc)) / (2.0 * a);
@@ -72,7 +83,7 @@ double KickPlay::kick_speed(const PlayContext& context, const KickGoal& goal, co
   }
   wanted = std::min(wanted, specs.max_linear_kick_speed);
   // Net of the robot's velocity; the kicker must still fire, so never below a small push.
-  return std::clamp(wanted - robot_along, params_.min_pass_speed * 0.5,
+  return std::clamp(wanted - robot_along, kMinNetKickFraction * params_.min_pass_speed,
                     specs.max_linear_kick_speed);
 }
 
@@ -135,7 +146,7 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
   const double lead =
       phase_ == Phase::kStrike
           ? std::min((ball.position - hold_point(robot, specs, ball_radius)).norm() /
-                         std::max(params_.strike_speed, 1e-3),
+                         std::max(params_.strike_speed, kMinStrikeSpeed),
                      params_.max_lead_time)
           : std::min((robot.position - behind_now).norm() / params_.approach_speed,
                      params_.max_lead_time);
