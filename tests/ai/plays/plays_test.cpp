@@ -223,6 +223,21 @@ TEST(KickPlay, ChipLandsAtTheChipDistanceWithTheRobotsVelocity) {
   EXPECT_NEAR(c0.kick_speed, s.model.chip_speed_for(2.0, a), 1e-9);
 }
 
+TEST(KickPlay, AFlatChipAngleGivesTheKickersLimitNotNaN) {
+  Scene s;
+  s.set_ball(Vec2(0.0, 0.0));
+  KickPlayParams params;
+  params.chip_angle = 0.0;
+  KickPlay play(params);
+  s.robot().position = Vec2(-(s.arm() + params.approach_distance), 0.0);
+  KickGoal goal;
+  goal.aim = Vec2(3.0, 0.0);
+  goal.chip = true;
+  const PlayCommand c = play.update(s.context(), goal);
+  ASSERT_TRUE(play.striking());
+  EXPECT_DOUBLE_EQ(c.kick_speed, s.specs.max_chip_kick_speed);
+}
+
 TEST(TrapPlay, WaitsAtTheReceivePointUntilThePassComes) {
   Scene s;
   s.set_ball(Vec2(0.0, 0.0));
