@@ -2,6 +2,8 @@
 add_executable(susano
   main.cpp
   ball_command.cpp
+  bench_command.cpp
+  bench_plots.cpp
   match_command.cpp
   match_rendering.cpp
   render_command.cpp

@@ -19,10 +19,6 @@ void add_planned(CLI::App& app, int& exit_code, const std::string& name, const s
 
 }  // namespace
 
-void add_bench_command(CLI::App& app, int& exit_code) {
-  add_planned(app, exit_code, "bench",
-              "Play many seeded matches of the AI against scripted opponents");
-}
 void add_serve_command(CLI::App& app, int& exit_code) {
   add_planned(app, exit_code, "serve", "Serve the simulator over the SSL simulation protocol");
 }

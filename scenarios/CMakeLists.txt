@@ -1,8 +1,17 @@
 # susano_scenarios: the controller registry and the scripted opponents, the play analysis
-# (passes, interceptions, shots, goals), scenario files, expectations and the runner.
+# (passes, interceptions, shots, goals), scenario files, expectations, the runner and the benchmark.
 add_library(susano_scenarios
   analysis/match_play_input.cpp
   analysis/play_analyzer.cpp
+  bench/bench_compare.cpp
+  bench/bench_json.cpp
+  bench/bench_match.cpp
+  bench/bench_observer.cpp
+  bench/bench_result.cpp
+  bench/bench_run.cpp
+  bench/bench_settings.cpp
+  bench/bench_table.cpp
+  bench/significance.cpp
   controller_registry.cpp
   expectations/expectation.cpp
   expectations/expectation_checker.cpp
@@ -29,5 +38,5 @@ add_library(susano_scenarios
 )
 find_package(Threads REQUIRED)
 target_link_libraries(susano_scenarios
-  PUBLIC susano_common susano_sim
-  PRIVATE susano_warnings Threads::Threads)
+  PUBLIC susano_common susano_sim susano_ai
+  PRIVATE susano_warnings Threads::Threads nlohmann_json::nlohmann_json)
