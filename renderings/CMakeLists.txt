@@ -1,11 +1,14 @@
-# susano_renderings: off-screen OSMesa renderer, PNG frames, contact sheets and videos.
+# susano_renderings: off-screen OSMesa renderer, PNG frames, contact sheets, videos and the
+# benchmark's plots.
 # Depends on susano_common, OSMesa (llvmpipe), libpng and FreeType only.
 add_library(susano_renderings
   ball_trail.cpp
+  bench_plots.cpp
   contact_sheet.cpp
   draw_list.cpp
   frame_sequence.cpp
   frame_source.cpp
+  gl_batches.cpp
   image.cpp
   layout.cpp
   osmesa_context.cpp

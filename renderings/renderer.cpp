@@ -1,9 +1,5 @@
 // The renderer: builds the frame as one draw list (painter's order) and draws it in one call.
-#define GL_GLEXT_PROTOTYPES
 #include "renderings/renderer.h"
-
-#include <GL/gl.h>
-#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +10,7 @@
 
 #include "common/geometry.h"
 #include "renderings/draw_list.h"
+#include "renderings/gl_batches.h"
 #include "renderings/layout.h"
 #include "renderings/osmesa_context.h"
 #include "renderings/style.h"
@@ -39,7 +36,6 @@ constexpr float kMinLabelGapPx = 1.0f;
 constexpr float kPlacementCross = 0.5f;  // half span of the placement cross, of the ring radius
 constexpr float kMinBallCore = 0.5f;     // the orange part, at least this fraction of the radius
 constexpr int kMinHullSteps = 3;         // segments of the hull's arc, however small the robot
-constexpr float kChannelMax = 255.0f;
 
 Color team_color(TeamColor team) {
   return team == TeamColor::kBlue ? style::kBlue : style::kYellow;
@@ -428,15 +424,7 @@ struct Renderer::Impl {
         context(options.size, options.supersample),
         text(find_fonts(options.font_directory), context.supersample()),
         list(static_cast<float>(context.supersample())) {
-    // GL state that never changes between frames.
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    // Colour blends "over"; alpha accumulates so that the image stays opaque.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
+    prepare_gl_state();  // GL state that never changes between frames
   }
 
   // The glyph texture belongs to this context: make it current before `text` deletes it (another
@@ -481,29 +469,8 @@ const Image& Renderer::render(const TraceFrame& frame, const FieldGeometry& fiel
   }
 
   m.context.begin_frame();
-  glClearColor(style::kCarpet.r / kChannelMax, style::kCarpet.g / kChannelMax,
-               style::kCarpet.b / kChannelMax, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
   m.text.upload_and_bind();
-  const std::span<const Vertex> v = m.list.vertices();
-  if (!v.empty()) {
-    glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].x);
-    glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].u);
-    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v[0].r);
-    for (const Batch& b : m.list.batches()) {
-      if (b.mode == BatchMode::kOpaque) {
-        glDisable(GL_BLEND);
-      } else {
-        glEnable(GL_BLEND);
-      }
-      if (b.mode == BatchMode::kText) {
-        glEnable(GL_TEXTURE_2D);
-      } else {
-        glDisable(GL_TEXTURE_2D);
-      }
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(b.first), static_cast<GLsizei>(b.count));
-    }
-  }
+  draw_batches(m.list, style::kCarpet);
   m.context.finish_frame(m.image);
   return m.image;
 }
