@@ -2,6 +2,7 @@
 # scenario files, expectations and the runner; and `susano scenario` as a program.
 susano_add_test(NAME scenarios_tests
   SOURCES
+    bench_statistics_test.cpp
     controller_registry_test.cpp
     observed_world_test.cpp
     play_analyzer_test.cpp
@@ -30,3 +31,13 @@ foreach(scenario ${SUSANO_SCENARIO_FILES})
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.${scenario_name} PROPERTIES TIMEOUT 300 LABELS scenario)
 endforeach()
+
+# `susano bench` as a program: schema, determinism over --jobs and shards, bad input.
+susano_add_test(NAME bench_command_tests
+  SOURCES
+    ${PROJECT_SOURCE_DIR}/tests/cli/susano_process.cpp
+    bench_command_test.cpp
+    json_schema_subset.cpp
+  LIBS susano_common nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_command_tests PRIVATE SUSANO_EXECUTABLE="$<TARGET_FILE:susano>")
+add_dependencies(bench_command_tests susano)
