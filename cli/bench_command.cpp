@@ -53,7 +53,7 @@ struct BenchOptions {
   double duration = 300.0;  // [s]
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: every core
-  std::string realism = "none";
+  std::string realism = "realistic";  // `none` has nothing random: every seed plays the same
   std::string shard;
   std::string traces;
   std::string traces_of = "all";
@@ -222,6 +222,12 @@ int run_bench_command(const BenchOptions& o) {
   if (auto problem = sc::check_bench_settings(settings, registry)) {
     return usage_error(command, *problem);
   }
+  if (settings.realism == "none" && settings.matches > sc::kBenchConfigurations) {
+    std::cerr << "susano bench: warning: with --realism none nothing in a match is random, so "
+                 "matches k and k + "
+              << sc::kBenchConfigurations
+              << " are the same match: the statistics count each of them more than once\n";
+  }
   sc::BenchRunOptions run;
   run.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!o.shard.empty()) {
@@ -328,7 +334,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 1024));
   std::vector<std::string> realisms;
   for (std::string_view name : sim::realism_preset_names()) realisms.emplace_back(name);
-  sub->add_option("--realism", o->realism, "Realism preset of vision, radio and robots")
+  sub->add_option("--realism", o->realism,
+                  "Realism preset of vision, radio and robots (with `none` nothing is random: "
+                  "seeds change nothing)")
       ->check(CLI::IsMember(realisms))
       ->capture_default_str();
   sub->add_option("--shard", o->shard,

@@ -264,7 +264,7 @@ const Image& PlotRenderer::heat_map(const HeatGrid& grid) {
     m.text.draw(m.list, "opponent's goal", {left + fw, label_y}, kLabelSize, kChartText,
                 FontFace::kRegular, Align::kRight, VAlign::kMiddle);
     m.text.draw(m.list, "brightness: square root of the count, relative to the busiest cell",
-                {left + fw / 2.0f, label_y}, kLabelSize, kChartText, FontFace::kRegular,
+                {left + fw / 2.0f, label_y + 24.0f}, kLabelSize, kChartText, FontFace::kRegular,
                 Align::kCenter, VAlign::kMiddle);
   });
 }

@@ -21,7 +21,9 @@ struct BenchSettings {
   int matches = 20;                      // per opponent
   double duration = 300.0;  // [s] playing time of a match (two halves of half of it)
   std::uint64_t seed = 1;   // match k against every opponent has seed `seed + k`
-  std::string realism = "none";  // realism preset of vision, radio and robots
+  /// Realism preset of vision, radio and robots. Only realism makes seeds matter: with `none`
+  /// a match depends on its colours, sides and kickoff alone.
+  std::string realism = "realistic";
 
   bool operator==(const BenchSettings&) const = default;
 };
@@ -37,6 +39,9 @@ struct Shard {
 /// Parses "I/N" with 1 <= I <= N; nullopt and `error` set otherwise ("shard 3/2: the index must
 /// be between 1 and 2").
 std::optional<Shard> parse_shard(const std::string& text, std::string& error);
+
+/// How many different colour, side and kickoff combinations the matches cycle through.
+inline constexpr int kBenchConfigurations = 4;
 
 /// One match of a benchmark. Match k against an opponent: seed `seed + k`; the AI plays blue in
 /// even matches and yellow in odd ones (and so starts on the other half), and kicks off first
