@@ -20,10 +20,12 @@ void copy_play_statistics(const TeamPlayStatistics& s, TeamTally& t) {
   t.possession_touch = s.possession_time;
 }
 
-/// A foul for the statistics: the event counts towards the foul counter or gives a card.
+/// A foul for the statistics: an offence that counts towards the foul counter, or unsporting
+/// behaviour the referee booked. Not the cards that follow from fouls (MULTIPLE_FOULS,
+/// MULTIPLE_CARDS): the cards are counted apart.
 bool is_foul(GameEvent::Type type) {
-  return sim::increments_foul_counter(type) || sim::adds_yellow_card(type) ||
-         sim::adds_red_card(type);
+  return sim::increments_foul_counter(type) || type == GameEvent::UNSPORTING_BEHAVIOR_MINOR ||
+         type == GameEvent::UNSPORTING_BEHAVIOR_MAJOR;
 }
 
 /// The cell of `position` [m] (AI frame) on a grid over the field with its boundary lines, or -1.

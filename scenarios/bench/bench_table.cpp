@@ -67,8 +67,9 @@ std::string bench_text_table(const BenchResult& result) {
                   s.name.c_str(), s.matches, s.wins, s.draws, s.losses, 100.0 * s.win_rate,
                   ci.c_str(), gf.c_str(), ga.c_str(), touch.c_str(), finder.c_str(),
                   passes.c_str(), intercept.c_str(), shots.c_str(), s.mean_realtime_factor);
-    out += format("%-10s fouls ai %d: %s; opponent %d: %s\n", "", foul_total(s.ai),
-                  fouls_text(s.ai).c_str(), foul_total(s.opponent), fouls_text(s.opponent).c_str());
+    // Foul lists can be long: joined, not formatted into a fixed buffer.
+    out += format("%-10s fouls ai %d: ", "", foul_total(s.ai)) + fouls_text(s.ai) +
+           format("; opponent %d: ", foul_total(s.opponent)) + fouls_text(s.opponent) + "\n";
     out += format("%-10s cards ai %d yellow %d red; opponent %d yellow %d red\n", "",
                   s.ai.yellow_cards, s.ai.red_cards, s.opponent.yellow_cards,
                   s.opponent.red_cards);
@@ -104,10 +105,10 @@ std::string bench_markdown(const BenchResult& result) {
   out += "\n## Fouls and cards\n\n| opponent | team | fouls by type | yellow cards | red cards |\n"
          "|---|---|---|---:|---:|\n";
   for (const OpponentStatistics& s : stats) {
-    out += format("| %s | AI | %s | %d | %d |\n", s.name.c_str(), fouls_text(s.ai).c_str(),
-                  s.ai.yellow_cards, s.ai.red_cards);
-    out += format("| %s | opponent | %s | %d | %d |\n", s.name.c_str(),
-                  fouls_text(s.opponent).c_str(), s.opponent.yellow_cards, s.opponent.red_cards);
+    out += "| " + s.name + " | AI | " + fouls_text(s.ai) +
+           format(" | %d | %d |\n", s.ai.yellow_cards, s.ai.red_cards);
+    out += "| " + s.name + " | opponent | " + fouls_text(s.opponent) +
+           format(" | %d | %d |\n", s.opponent.yellow_cards, s.opponent.red_cards);
   }
   out += format("\n%zu matches in %.1f s of wall time on %d workers.\n", result.matches.size(),
                 result.timings.wall_seconds, result.timings.jobs);

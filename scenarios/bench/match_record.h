@@ -26,8 +26,8 @@ struct TeamTally {
   /// Ball-in-play ticks in which the possession finder (TDP eq. (1)-(8)), run on the ground
   /// truth from the AI's side, said this team owns the ball.
   std::int64_t possession_finder_ticks = 0;
-  /// Fouls this team committed (game events that count towards the foul counter or give a
-  /// card), by game event type name, e.g. "BOT_CRASH_UNIQUE".
+  /// Fouls this team committed (game events that count towards the foul counter, and
+  /// unsporting behaviour), by game event type name, e.g. "BOT_CRASH_UNIQUE".
   std::map<std::string, int> fouls;
 };
 
