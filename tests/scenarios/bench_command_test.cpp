@@ -132,27 +132,32 @@ TEST(BenchCommand, CompareNamesItsTestsAndCanFailOnARegression) {
 }
 
 TEST(BenchCommand, TracesOfEveryMatchOrOfTheLostOnes) {
+  // `idle` as the team under test loses now and then: both kinds of match are there.
+  const std::vector<std::string> losing = {"bench",      "--ai",      "idle", "--opponents",
+                                           "chaser,shooter", "--matches", "2", "--duration",
+                                           "30",         "--seed",    "5"};
   TempDir dir;
   const auto path = [&](const char* name) { return (dir.path() / name).string(); };
-  ASSERT_EQ(run_susano(with(kSmall, {"--traces", path("all"), "--json", path("r.json")})).exit_code, 0);
-  ASSERT_EQ(run_susano(with(kSmall, {"--traces", path("lost"), "--traces-of", "losses"})).exit_code, 0);
+  ASSERT_EQ(run_susano(with(losing, {"--traces", path("all"), "--json", path("r.json")})).exit_code, 0);
+  ASSERT_EQ(run_susano(with(losing, {"--traces", path("lost"), "--traces-of", "losses"})).exit_code, 0);
   std::set<std::string> all, lost, expected_lost;
   for (const auto& e : std::filesystem::directory_iterator(path("all"))) all.insert(e.path().filename());
-  if (std::filesystem::exists(path("lost"))) {
-    for (const auto& e : std::filesystem::directory_iterator(path("lost"))) lost.insert(e.path().filename());
-  }
-  for (const json& m : read_json(path("r.json"))["matches"]) {
+  for (const auto& e : std::filesystem::directory_iterator(path("lost"))) lost.insert(e.path().filename());
+  const json result = read_json(path("r.json"));
+  for (const json& m : result["matches"]) {
     if (m["result"] == "loss") {
       expected_lost.insert(m["opponent"].get<std::string>() + "_match" +
                            std::to_string(m["index"].get<int>()) + "_seed" +
                            std::to_string(m["seed"].get<int>()) + ".trace.jsonl.gz");
     }
   }
-  EXPECT_EQ(all.size(), 6u);
+  EXPECT_EQ(all.size(), 4u);
+  ASSERT_FALSE(expected_lost.empty()) << "no lost match to keep: choose other settings";
+  EXPECT_LT(expected_lost.size(), all.size());
   EXPECT_EQ(lost, expected_lost);
-  EXPECT_TRUE(all.count("wall_match1_seed6.trace.jsonl.gz")) << *all.begin();
+  EXPECT_TRUE(all.count("shooter_match1_seed6.trace.jsonl.gz")) << *all.begin();
   // A kept trace is gzip-compressed (magic bytes 1f 8b).
-  std::ifstream trace(path("all") + "/idle_match0_seed5.trace.jsonl.gz", std::ios::binary);
+  std::ifstream trace(path("all") + "/chaser_match0_seed5.trace.jsonl.gz", std::ios::binary);
   char magic[2] = {};
   trace.read(magic, 2);
   EXPECT_EQ(static_cast<unsigned char>(magic[0]), 0x1f);
