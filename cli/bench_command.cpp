@@ -52,7 +52,7 @@ struct BenchOptions {
   int matches = 20;
   double duration = 300.0;  // [s]
   std::uint64_t seed = 1;
-  int jobs = 0;  // 0: every core
+  int jobs = 0;                       // 0: every core
   std::string realism = "realistic";  // `none` has nothing random: every seed plays the same
   std::string shard;
   std::string traces;
@@ -157,14 +157,16 @@ int write_outputs(const std::string& command, const sc::BenchResult& result,
 class Progress {
  public:
   Progress(bool enabled, std::size_t total)
-      : enabled_(enabled), terminal_(isatty(STDERR_FILENO) == 1), total_(total),
+      : enabled_(enabled),
+        terminal_(isatty(STDERR_FILENO) == 1),
+        total_(total),
         start_(std::chrono::steady_clock::now()) {}
 
   void update(std::size_t done, const sc::MatchRecord& r) {
     if (!enabled_) return;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;  // [matches/s]
+    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;       // [matches/s]
     const double left = rate > 0.0 ? (total_ - done) / rate : 0.0;  // [s]
     const int outcome = sc::match_outcome(r);
     const char* word = outcome > 0 ? "win" : (outcome < 0 ? "loss" : "draw");
@@ -229,7 +231,8 @@ int run_bench_command(const BenchOptions& o) {
               << " are the same match: the statistics count each of them more than once\n";
   }
   sc::BenchRunOptions run;
-  run.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!o.shard.empty()) {
     std::string error;
     run.shard = sc::parse_shard(o.shard, error);
@@ -245,10 +248,9 @@ int run_bench_command(const BenchOptions& o) {
   Progress progress(!o.no_progress, total);
   sc::BenchResult result;
   try {
-    result = sc::run_bench(settings, registry, run,
-                           [&](std::size_t done, std::size_t, const sc::MatchRecord& r) {
-                             progress.update(done, r);
-                           });
+    result = sc::run_bench(
+        settings, registry, run,
+        [&](std::size_t done, std::size_t, const sc::MatchRecord& r) { progress.update(done, r); });
   } catch (const std::exception& e) {
     std::cerr << "susano bench: " << e.what() << "\n";
     return kExitFailure;
@@ -371,11 +373,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                     "Exit 1 when the new result is significantly worse against any opponent");
   compare->callback([c, &exit_code] { exit_code = run_compare_command(*c); });
 
-  sub->callback([o, sub, merge, compare, &exit_code] {
+  sub->callback([o, merge, compare, &exit_code] {
     if (merge->parsed() || compare->parsed()) return;
     exit_code = run_bench_command(*o);
   });
-  (void)sub;
 }
 
 }  // namespace susano::cli

@@ -26,8 +26,9 @@ void write_bench_plots(const scenarios::BenchResult& result, const std::string& 
     goals.push_back({s.name, s.goals_for_mean, s.goals_against_mean});
   }
   render::write_png((dir / "win_rate.png").string(),
-                    plots.interval_bars("Win rate of " + who + " per opponent, with 95% Wilson "
-                                        "interval",
+                    plots.interval_bars("Win rate of " + who +
+                                            " per opponent, with 95% Wilson "
+                                            "interval",
                                         rates),
                     render::PngCompression::kSmall);
   render::write_png((dir / "goals.png").string(),
@@ -45,8 +46,8 @@ void write_bench_plots(const scenarios::BenchResult& result, const std::string& 
     for (std::int64_t c : result.heat_maps[o].counts) grid.values.push_back(static_cast<double>(c));
     grid.field_length = field.field_length;
     grid.field_width = field.field_width;
-    render::write_png((dir / ("heat_map_" + stats[o].name + ".png")).string(),
-                      plots.heat_map(grid), render::PngCompression::kSmall);
+    render::write_png((dir / ("heat_map_" + stats[o].name + ".png")).string(), plots.heat_map(grid),
+                      render::PngCompression::kSmall);
   }
 }
 

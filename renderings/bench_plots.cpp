@@ -24,10 +24,19 @@ constexpr float kTitleSize = 22.0f;
 constexpr float kLabelSize = 15.0f;
 constexpr float kGridWidth = 1.0f;
 constexpr float kAxisWidth = 2.0f;
-constexpr float kBarFill = 0.6f;        // of a slot's width
+constexpr float kBarFill = 0.6f;  // of a slot's width
 constexpr float kWhiskerWidth = 3.0f;
-constexpr float kWhiskerCap = 0.25f;    // of a slot's width
+constexpr float kWhiskerCap = 0.25f;  // of a slot's width
 constexpr float kFieldLineWidth = 2.0f;
+constexpr float kTickLabelGap = 8.0f;        // between a value label and the axis
+constexpr float kFirstLabelRow = 22.0f;      // below the x axis: the slot's name
+constexpr float kSecondLabelRow = 44.0f;     // below the x axis: its value(s)
+constexpr float kLegendWidth = 220.0f;       // room for the legend, left of the right margin
+constexpr float kLegendRise = 18.0f;         // legend centre above the plot area
+constexpr float kLegendSwatch = 12.0f;       // legend colour square
+constexpr float kLegendTextGap = 6.0f;       // between a swatch and its name
+constexpr float kLegendEntry = 110.0f;       // from one legend entry to the next
+constexpr float kFieldLabelGap = 24.0f;      // between the field and the text rows below it
 constexpr double kCentreCircleRadius = 0.5;  // [m] (rules: 1 m diameter)
 constexpr int kPercentSteps = 4;             // grid lines at 25% steps
 constexpr Color kChartBackground{250, 250, 252};
@@ -55,8 +64,8 @@ double nice_step(double max) {
 
 /// Dark blue through purple and orange to light yellow, for t in [0, 1].
 Color heat_color(double t) {
-  constexpr Color kStops[] = {{20, 24, 60}, {90, 30, 120}, {200, 60, 80}, {250, 150, 40},
-                              {255, 240, 150}};
+  constexpr Color kStops[] = {
+      {20, 24, 60}, {90, 30, 120}, {200, 60, 80}, {250, 150, 40}, {255, 240, 150}};
   constexpr int kLast = static_cast<int>(std::size(kStops)) - 1;
   const double x = std::clamp(t, 0.0, 1.0) * kLast;
   const int i = std::min(kLast - 1, static_cast<int>(x));
@@ -107,8 +116,8 @@ struct PlotRenderer::Impl {
   float height() const { return static_cast<float>(options.size.height); }
 
   void title(const std::string& t) {
-    text.draw(list, t, {width() / 2.0f, kMarginTop / 2.0f}, kTitleSize, kChartText,
-              FontFace::kBold, Align::kCenter, VAlign::kMiddle);
+    text.draw(list, t, {width() / 2.0f, kMarginTop / 2.0f}, kTitleSize, kChartText, FontFace::kBold,
+              Align::kCenter, VAlign::kMiddle);
   }
 
   /// Horizontal grid lines and labels from 0 to `max` in `steps`; returns the y of a value.
@@ -116,30 +125,29 @@ struct PlotRenderer::Impl {
                                           const std::function<std::string(double)>& label) {
     const float top = kMarginTop;
     const float bottom = height() - kMarginBottom;
-    auto y_of = [=](double v) {
-      return bottom - static_cast<float>(v / max) * (bottom - top);
-    };
+    auto y_of = [=](double v) { return bottom - static_cast<float>(v / max) * (bottom - top); };
     for (int i = 0; i <= steps; ++i) {
       const double v = max * i / steps;
       const float y = y_of(v);
       list.pixel_line({kMarginLeft, y}, {width() - kMarginRight, y}, kGridWidth, kChartGrid, false);
-      text.draw(list, label(v), {kMarginLeft - 8.0f, y}, kLabelSize, kChartText, FontFace::kRegular,
-                Align::kRight, VAlign::kMiddle);
+      text.draw(list, label(v), {kMarginLeft - kTickLabelGap, y}, kLabelSize, kChartText,
+                FontFace::kRegular, Align::kRight, VAlign::kMiddle);
     }
     list.pixel_line({kMarginLeft, top}, {kMarginLeft, bottom}, kAxisWidth, kChartText, true);
-    list.pixel_line({kMarginLeft, bottom}, {width() - kMarginRight, bottom}, kAxisWidth,
-                    kChartText, true);
+    list.pixel_line({kMarginLeft, bottom}, {width() - kMarginRight, bottom}, kAxisWidth, kChartText,
+                    true);
     return y_of;
   }
 
   /// Centre x and width of slot `i` of `count` along the x axis.
   std::pair<float, float> slot(std::size_t i, std::size_t count) const {
-    const float span = (width() - kMarginLeft - kMarginRight) / static_cast<float>(std::max<std::size_t>(1, count));
+    const float span = (width() - kMarginLeft - kMarginRight) /
+                       static_cast<float>(std::max<std::size_t>(1, count));
     return {kMarginLeft + span * (static_cast<float>(i) + 0.5f), span};
   }
 
   void slot_label(const std::string& label, float x) {
-    text.draw(list, label, {x, height() - kMarginBottom + 22.0f}, kLabelSize, kChartText,
+    text.draw(list, label, {x, height() - kMarginBottom + kFirstLabelRow}, kLabelSize, kChartText,
               FontFace::kRegular, Align::kCenter, VAlign::kMiddle);
   }
 
@@ -159,9 +167,8 @@ const Image& PlotRenderer::interval_bars(const std::string& title,
   Impl& m = *impl_;
   return m.draw([&] {
     m.title(title);
-    const auto y_of = m.value_axis(1.0, kPercentSteps, [](double v) {
-      return format_number("%.0f%%", 100.0 * v);
-    });
+    const auto y_of = m.value_axis(1.0, kPercentSteps,
+                                   [](double v) { return format_number("%.0f%%", 100.0 * v); });
     for (std::size_t i = 0; i < bars.size(); ++i) {
       const IntervalBar& b = bars[i];
       const auto [x, span] = m.slot(i, bars.size());
@@ -176,7 +183,7 @@ const Image& PlotRenderer::interval_bars(const std::string& title,
       m.list.line({x - cap, high}, {x + cap, high}, kWhiskerWidth, kWhisker);
       m.slot_label(b.label, x);
       m.text.draw(m.list, format_number("%.0f%%", 100.0 * b.value),
-                  {x, m.height() - kMarginBottom + 44.0f}, kLabelSize, kChartText,
+                  {x, m.height() - kMarginBottom + kSecondLabelRow}, kLabelSize, kChartText,
                   FontFace::kBold, Align::kCenter, VAlign::kMiddle);
     }
   });
@@ -193,9 +200,8 @@ const Image& PlotRenderer::paired_bars(const std::string& title, const std::stri
   const double max = step * steps;
   return m.draw([&] {
     m.title(title);
-    const auto y_of = m.value_axis(max, steps, [&](double v) {
-      return format_number(step < 1.0 ? "%.1f" : "%.0f", v);
-    });
+    const auto y_of = m.value_axis(
+        max, steps, [&](double v) { return format_number(step < 1.0 ? "%.1f" : "%.0f", v); });
     for (std::size_t i = 0; i < bars.size(); ++i) {
       const PairedBar& b = bars[i];
       const auto [x, span] = m.slot(i, bars.size());
@@ -204,18 +210,20 @@ const Image& PlotRenderer::paired_bars(const std::string& title, const std::stri
       m.list.pixel_rect({x, y_of(std::max(0.0, b.second))}, {x + w, y_of(0.0)}, kSecondBarColor);
       m.slot_label(b.label, x);
       m.text.draw(m.list, format_number("%.2f", b.first) + " : " + format_number("%.2f", b.second),
-                  {x, m.height() - kMarginBottom + 44.0f}, kLabelSize, kChartText,
+                  {x, m.height() - kMarginBottom + kSecondLabelRow}, kLabelSize, kChartText,
                   FontFace::kRegular, Align::kCenter, VAlign::kMiddle);
     }
     // Legend, top right.
-    const float lx = m.width() - kMarginRight - 220.0f;
-    const float ly = kMarginTop - 18.0f;
-    m.list.pixel_rect({lx, ly - 6.0f}, {lx + 12.0f, ly + 6.0f}, kBarColor);
-    m.text.draw(m.list, first_name, {lx + 18.0f, ly}, kLabelSize, kChartText, FontFace::kRegular,
-                Align::kLeft, VAlign::kMiddle);
-    m.list.pixel_rect({lx + 110.0f, ly - 6.0f}, {lx + 122.0f, ly + 6.0f}, kSecondBarColor);
-    m.text.draw(m.list, second_name, {lx + 128.0f, ly}, kLabelSize, kChartText,
-                FontFace::kRegular, Align::kLeft, VAlign::kMiddle);
+    const float ly = kMarginTop - kLegendRise;
+    const float half = kLegendSwatch / 2.0f;
+    const auto entry = [&](float lx, const std::string& name, Color color) {
+      m.list.pixel_rect({lx, ly - half}, {lx + kLegendSwatch, ly + half}, color);
+      m.text.draw(m.list, name, {lx + kLegendSwatch + kLegendTextGap, ly}, kLabelSize, kChartText,
+                  FontFace::kRegular, Align::kLeft, VAlign::kMiddle);
+    };
+    const float lx = m.width() - kMarginRight - kLegendWidth;
+    entry(lx, first_name, kBarColor);
+    entry(lx + kLegendEntry, second_name, kSecondBarColor);
   });
 }
 
@@ -256,16 +264,16 @@ const Image& PlotRenderer::heat_map(const HeatGrid& grid) {
     m.list.line_square_caps({left + fw, top + fh}, {left, top + fh}, kFieldLineWidth, line);
     m.list.line_square_caps({left, top + fh}, {left, top}, kFieldLineWidth, line);
     m.list.line({left + fw / 2.0f, top}, {left + fw / 2.0f, top + fh}, kFieldLineWidth, line);
-    m.list.ring({left + fw / 2.0f, top + fh / 2.0f}, scale * static_cast<float>(kCentreCircleRadius),
-                kFieldLineWidth, line);
-    const float label_y = top + fh + 24.0f;
+    m.list.ring({left + fw / 2.0f, top + fh / 2.0f},
+                scale * static_cast<float>(kCentreCircleRadius), kFieldLineWidth, line);
+    const float label_y = top + fh + kFieldLabelGap;
     m.text.draw(m.list, "AI's goal", {left, label_y}, kLabelSize, kChartText, FontFace::kRegular,
                 Align::kLeft, VAlign::kMiddle);
     m.text.draw(m.list, "opponent's goal", {left + fw, label_y}, kLabelSize, kChartText,
                 FontFace::kRegular, Align::kRight, VAlign::kMiddle);
     m.text.draw(m.list, "brightness: square root of the count, relative to the busiest cell",
-                {left + fw / 2.0f, label_y + 24.0f}, kLabelSize, kChartText, FontFace::kRegular,
-                Align::kCenter, VAlign::kMiddle);
+                {left + fw / 2.0f, label_y + kFieldLabelGap}, kLabelSize, kChartText,
+                FontFace::kRegular, Align::kCenter, VAlign::kMiddle);
   });
 }
 

@@ -22,8 +22,8 @@ void prepare_gl_state() {
 }
 
 void draw_batches(const DrawList& list, Color background) {
-  glClearColor(background.r / kChannelMax, background.g / kChannelMax,
-               background.b / kChannelMax, 1.0f);
+  glClearColor(background.r / kChannelMax, background.g / kChannelMax, background.b / kChannelMax,
+               1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   const std::span<const Vertex> v = list.vertices();
   if (v.empty()) return;

@@ -60,8 +60,7 @@ BenchComparison compare_bench_results(const BenchResult& base, const BenchResult
     c.goal_difference_test = paired_t_test(differences);
     c.win_rate_significant = c.win_rate_test.valid && c.win_rate_test.p_value < alpha;
     // Zero variance of the differences with a non-zero mean: every pair moved the same way.
-    c.goal_difference_significant =
-        c.paired_matches >= 2 && c.goal_difference_test.p_value < alpha;
+    c.goal_difference_significant = c.paired_matches >= 2 && c.goal_difference_test.p_value < alpha;
     out.opponents.push_back(c);
   }
   for (const OpponentStatistics& t : b) {

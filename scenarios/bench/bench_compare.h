@@ -18,10 +18,10 @@ struct OpponentComparison {
   int new_matches = 0;
   double base_win_rate = 0.0;
   double new_win_rate = 0.0;
-  TestResult win_rate_test;  // two-proportion z-test, new minus base
+  TestResult win_rate_test;           // two-proportion z-test, new minus base
   double base_goal_difference = 0.0;  // mean per match
   double new_goal_difference = 0.0;
-  int paired_matches = 0;     // matches with the same seed, colour and kickoff in both
+  int paired_matches = 0;           // matches with the same seed, colour and kickoff in both
   TestResult goal_difference_test;  // paired t-test on new minus base, over the paired matches
   bool win_rate_significant = false;
   bool goal_difference_significant = false;

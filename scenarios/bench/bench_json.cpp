@@ -83,15 +83,17 @@ class Reader {
                        std::int64_t max = std::numeric_limits<std::int64_t>::max()) const {
     if (!value_.is_number_integer()) fail("expected a whole number");
     const std::int64_t v = value_.get<std::int64_t>();
-    if (value_.is_number_unsigned() && value_.get<std::uint64_t>() >
-                                           static_cast<std::uint64_t>(max)) {
+    if (value_.is_number_unsigned() &&
+        value_.get<std::uint64_t>() > static_cast<std::uint64_t>(max)) {
       fail("out of range");
     }
-    if (v < min || v > max) fail("expected a number in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    if (v < min || v > max)
+      fail("expected a number in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     return v;
   }
   std::uint64_t unsigned_integer() const {
-    if (!value_.is_number_unsigned() && !(value_.is_number_integer() && value_.get<std::int64_t>() >= 0)) {
+    if (!value_.is_number_unsigned() &&
+        !(value_.is_number_integer() && value_.get<std::int64_t>() >= 0)) {
       fail("expected a whole number >= 0");
     }
     return value_.get<std::uint64_t>();
@@ -186,7 +188,8 @@ std::string bench_json(const BenchResult& result, int indent) {
                   {"against", {{"total", s.opponent.goals}, {"mean", s.goals_against_mean}}},
                   {"difference_mean", s.goal_difference_mean}};
     e["possession"] = {
-        {"last_touch", {{"ai", s.possession_touch_share}, {"opponent", 1.0 - s.possession_touch_share}}},
+        {"last_touch",
+         {{"ai", s.possession_touch_share}, {"opponent", 1.0 - s.possession_touch_share}}},
         {"finder",
          {{"ai", s.possession_finder_ai},
           {"opponent", s.possession_finder_opponent},
@@ -194,9 +197,8 @@ std::string bench_json(const BenchResult& result, int indent) {
     e["ball_in_play_ticks"] = s.ball_in_play_ticks;
     e["teams"] = {{"ai", team_json(s.ai)}, {"opponent", team_json(s.opponent)}};
     const HeatMap& heat = o < result.heat_maps.size() ? result.heat_maps[o] : HeatMap{};
-    e["heat_map"] = {{"columns", HeatMap::kColumns},
-                     {"rows", HeatMap::kRows},
-                     {"counts", heat.counts}};
+    e["heat_map"] = {
+        {"columns", HeatMap::kColumns}, {"rows", HeatMap::kRows}, {"counts", heat.counts}};
     j["opponents"].push_back(std::move(e));
   }
   j["matches"] = Json::array();
@@ -228,11 +230,11 @@ std::string bench_json(const BenchResult& result, int indent) {
   }
   timings["matches"] = Json::array();
   for (const MatchRecord& r : result.matches) {
-    timings["matches"].push_back({{"opponent", r.opponent},
-                                  {"index", r.job.index},
-                                  {"wall_seconds", r.wall_seconds},
-                                  {"realtime_factor",
-                                   r.wall_seconds > 0.0 ? r.sim_seconds / r.wall_seconds : 0.0}});
+    timings["matches"].push_back(
+        {{"opponent", r.opponent},
+         {"index", r.job.index},
+         {"wall_seconds", r.wall_seconds},
+         {"realtime_factor", r.wall_seconds > 0.0 ? r.sim_seconds / r.wall_seconds : 0.0}});
   }
   j["timings"] = std::move(timings);
   return j.dump(indent) + "\n";
@@ -251,7 +253,9 @@ BenchResult parse_bench_json(const std::string& text, const std::string& source)
   }
   const std::int64_t version = root.field("version").integer();
   if (version != kBenchJsonVersion) {
-    root.field("version").fail("version " + std::to_string(version) + " is not supported (this susano reads version " + std::to_string(kBenchJsonVersion) + ")");
+    root.field("version").fail("version " + std::to_string(version) +
+                               " is not supported (this susano reads version " +
+                               std::to_string(kBenchJsonVersion) + ")");
   }
   BenchResult result;
   result.settings = read_settings(root.field("settings"));
@@ -259,20 +263,26 @@ BenchResult parse_bench_json(const std::string& text, const std::string& source)
   if (root.has("shard")) {
     const Reader shard = root.field("shard");
     Shard sh{shard.field("index").integer32(1), shard.field("count").integer32(1)};
-    if (sh.index > sh.count) shard.fail("index " + std::to_string(sh.index) + " beyond count " + std::to_string(sh.count));
+    if (sh.index > sh.count)
+      shard.fail("index " + std::to_string(sh.index) + " beyond count " + std::to_string(sh.count));
     result.shard = sh;
   }
   const Reader opponents = root.field("opponents");
-  if (opponents.size() != s.opponents.size()) opponents.fail("one entry per settings.opponents expected");
+  if (opponents.size() != s.opponents.size())
+    opponents.fail("one entry per settings.opponents expected");
   for (std::size_t o = 0; o < opponents.size(); ++o) {
     const Reader e = opponents.at(o);
-    if (e.field("name").text() != s.opponents[o]) e.field("name").fail("expected '" + s.opponents[o] + "'");
+    if (e.field("name").text() != s.opponents[o])
+      e.field("name").fail("expected '" + s.opponents[o] + "'");
     const Reader heat = e.field("heat_map");
-    if (heat.field("columns").integer() != HeatMap::kColumns || heat.field("rows").integer() != HeatMap::kRows) {
-      heat.fail("expected a " + std::to_string(HeatMap::kColumns) + " x " + std::to_string(HeatMap::kRows) + " grid");
+    if (heat.field("columns").integer() != HeatMap::kColumns ||
+        heat.field("rows").integer() != HeatMap::kRows) {
+      heat.fail("expected a " + std::to_string(HeatMap::kColumns) + " x " +
+                std::to_string(HeatMap::kRows) + " grid");
     }
     const Reader counts = heat.field("counts");
-    if (counts.size() != static_cast<std::size_t>(HeatMap::kColumns * HeatMap::kRows)) counts.fail("wrong number of cells");
+    if (counts.size() != static_cast<std::size_t>(HeatMap::kColumns * HeatMap::kRows))
+      counts.fail("wrong number of cells");
     HeatMap map;
     for (std::size_t i = 0; i < counts.size(); ++i) map.counts[i] = counts.at(i).integer();
     result.heat_maps.push_back(std::move(map));
@@ -287,13 +297,16 @@ BenchResult parse_bench_json(const std::string& text, const std::string& source)
     r.opponent = m.field("opponent").text();
     std::size_t o = 0;
     while (o < s.opponents.size() && s.opponents[o] != r.opponent) ++o;
-    if (o == s.opponents.size()) m.field("opponent").fail("'" + r.opponent + "' is not in settings.opponents");
+    if (o == s.opponents.size())
+      m.field("opponent").fail("'" + r.opponent + "' is not in settings.opponents");
     const int index = static_cast<int>(m.field("index").integer(0, s.matches - 1));
     r.job = bench_job(s, o * static_cast<std::size_t>(s.matches) + static_cast<std::size_t>(index));
-    if (m.field("seed").unsigned_integer() != r.job.seed) m.field("seed").fail("does not follow from settings.seed and index");
+    if (m.field("seed").unsigned_integer() != r.job.seed)
+      m.field("seed").fail("does not follow from settings.seed and index");
     r.ai = read_team(m.field("teams").field("ai"));
     r.opponent_team = read_team(m.field("teams").field("opponent"));
-    if (m.field("goals_for").integer() != r.ai.goals || m.field("goals_against").integer() != r.opponent_team.goals) {
+    if (m.field("goals_for").integer() != r.ai.goals ||
+        m.field("goals_against").integer() != r.opponent_team.goals) {
       m.fail("goals_for and goals_against disagree with teams.ai.goals and teams.opponent.goals");
     }
     r.ball_in_play_ticks = m.field("ball_in_play_ticks").integer();
@@ -302,9 +315,11 @@ BenchResult parse_bench_json(const std::string& text, const std::string& source)
     const std::string hash = m.field("trace_hash").text();
     char* end = nullptr;
     r.trace_hash = std::strtoull(hash.c_str(), &end, 16);
-    if (hash.rfind("0x", 0) != 0 || end == nullptr || *end != '\0') m.field("trace_hash").fail("expected 0x and hex digits");
+    if (hash.rfind("0x", 0) != 0 || end == nullptr || *end != '\0')
+      m.field("trace_hash").fail("expected 0x and hex digits");
     const Reader t = match_timings.at(i);
-    if (t.field("opponent").text() != r.opponent || t.field("index").integer() != index) t.fail("does not match matches[" + std::to_string(i) + "]");
+    if (t.field("opponent").text() != r.opponent || t.field("index").integer() != index)
+      t.fail("does not match matches[" + std::to_string(i) + "]");
     r.wall_seconds = t.field("wall_seconds").number();
     result.matches.push_back(std::move(r));
   }

@@ -47,7 +47,8 @@ std::optional<std::string> check_bench_settings(const BenchSettings& settings,
       }
     }
   }
-  if (settings.matches < 1) return "matches must be at least 1, got " + std::to_string(settings.matches);
+  if (settings.matches < 1)
+    return "matches must be at least 1, got " + std::to_string(settings.matches);
   if (!(settings.duration > 0.0)) return std::string("duration must be positive");
   if (!sim::realism_preset(settings.realism)) {
     return "unknown realism preset '" + settings.realism + "'";
@@ -107,7 +108,8 @@ MatchRecord play_bench_match(const BenchSettings& settings, const BenchJob& job,
   record.job = job;
   record.opponent = opponent_name;
   record.ai.goals = static_cast<int>(ai_blue ? summary.blue_score : summary.yellow_score);
-  record.opponent_team.goals = static_cast<int>(ai_blue ? summary.yellow_score : summary.blue_score);
+  record.opponent_team.goals =
+      static_cast<int>(ai_blue ? summary.yellow_score : summary.blue_score);
   observer.fill(record);
   record.sim_seconds = summary.sim_seconds;
   record.trace_hash = summary.trace_hash;

@@ -76,8 +76,7 @@ void BenchObserver::on_tick(const sim::MatchTick& tick) {
   if (cell >= 0) ++heat_map_.counts[static_cast<std::size_t>(cell)];
 }
 
-void BenchObserver::update_possession_finder(const sim::MatchTick& tick,
-                                             bool ai_on_positive_half) {
+void BenchObserver::update_possession_finder(const sim::MatchTick& tick, bool ai_on_positive_half) {
   // The finder on the ground truth in the AI's team frame: what a perfect tracker would give it.
   const ai::TeamFrame frame(ai_on_positive_half);
   const sim::BallState ball = tick.simulator.ball();

@@ -125,7 +125,9 @@ std::vector<OpponentStatistics> opponent_statistics(const BenchResult& result) {
 BenchResult merge_bench_results(const std::vector<BenchResult>& results,
                                 const std::vector<std::string>& sources) {
   if (results.empty()) throw BenchInputError("nothing to merge");
-  auto source = [&](std::size_t i) { return i < sources.size() ? sources[i] : "input " + std::to_string(i + 1); };
+  auto source = [&](std::size_t i) {
+    return i < sources.size() ? sources[i] : "input " + std::to_string(i + 1);
+  };
   const BenchSettings& settings = results[0].settings;
   const int count = results[0].shard ? results[0].shard->count : 1;
   std::vector<int> seen(static_cast<std::size_t>(count), -1);
@@ -157,9 +159,8 @@ BenchResult merge_bench_results(const std::vector<BenchResult>& results,
     std::sort(got.begin(), got.end());
     if (got != expected) {
       throw BenchInputError(source(i) + ": holds " + std::to_string(got.size()) +
-                            " matches, not the " + std::to_string(expected.size()) +
-                            " of shard " + std::to_string(shard.index) + "/" +
-                            std::to_string(count));
+                            " matches, not the " + std::to_string(expected.size()) + " of shard " +
+                            std::to_string(shard.index) + "/" + std::to_string(count));
     }
     records.insert(records.end(), r.matches.begin(), r.matches.end());
     timings.jobs += r.timings.jobs;
@@ -168,7 +169,8 @@ BenchResult merge_bench_results(const std::vector<BenchResult>& results,
   std::string missing;
   for (int s = 0; s < count; ++s) {
     if (seen[static_cast<std::size_t>(s)] < 0) {
-      missing += (missing.empty() ? "" : ", ") + std::to_string(s + 1) + "/" + std::to_string(count);
+      missing +=
+          (missing.empty() ? "" : ", ") + std::to_string(s + 1) + "/" + std::to_string(count);
     }
   }
   if (!missing.empty()) throw BenchInputError("shards missing from the merge: " + missing);

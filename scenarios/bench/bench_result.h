@@ -28,9 +28,9 @@ struct BenchTimings {
 
 struct BenchResult {
   BenchSettings settings;
-  std::optional<Shard> shard;         // set when this is one shard of a run
-  std::vector<MatchRecord> matches;   // ordered by job number
-  std::vector<HeatMap> heat_maps;     // per opponent, summed over its matches
+  std::optional<Shard> shard;        // set when this is one shard of a run
+  std::vector<MatchRecord> matches;  // ordered by job number
+  std::vector<HeatMap> heat_maps;    // per opponent, summed over its matches
   BenchTimings timings;
 };
 
@@ -45,9 +45,9 @@ struct OpponentStatistics {
   Interval win_rate_ci;   // 95% Wilson interval
   TeamTally ai;           // summed over the matches
   TeamTally opponent;
-  double goals_for_mean = 0.0;         // per match
-  double goals_against_mean = 0.0;     // per match
-  double goal_difference_mean = 0.0;   // per match
+  double goals_for_mean = 0.0;        // per match
+  double goals_against_mean = 0.0;    // per match
+  double goal_difference_mean = 0.0;  // per match
   std::int64_t ball_in_play_ticks = 0;
   std::int64_t ambiguous_ticks = 0;
   /// Share of the possession time by last touch that was the AI's, in [0, 1] (0.5 without any).

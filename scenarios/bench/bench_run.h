@@ -15,9 +15,9 @@ namespace susano::scenarios {
 enum class TracesOf { kAll, kLosses };
 
 struct BenchRunOptions {
-  int jobs = 1;                      // worker threads
-  std::optional<Shard> shard;        // nullopt: the whole run
-  std::string traces_directory;      // empty: no traces
+  int jobs = 1;                  // worker threads
+  std::optional<Shard> shard;    // nullopt: the whole run
+  std::string traces_directory;  // empty: no traces
   TracesOf traces_of = TracesOf::kAll;
 };
 

@@ -19,8 +19,8 @@ struct BenchSettings {
   std::vector<std::string> ai_settings;  // NAME=VALUE parameters of that controller, in order
   std::vector<std::string> opponents;    // controller names, in the order of the report
   int matches = 20;                      // per opponent
-  double duration = 300.0;  // [s] playing time of a match (two halves of half of it)
-  std::uint64_t seed = 1;   // match k against every opponent has seed `seed + k`
+  double duration = 300.0;               // [s] playing time of a match (two halves of half of it)
+  std::uint64_t seed = 1;                // match k against every opponent has seed `seed + k`
   /// Realism preset of vision, radio and robots. Only realism makes seeds matter: with `none`
   /// a match depends on its colours, sides and kickoff alone.
   std::string realism = "realistic";

@@ -21,9 +21,9 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<std::string> kSmall = {"bench",      "--ai",       "chaser",  "--opponents",
-                                         "idle,wall",  "--matches",  "3",       "--duration",
-                                         "8",          "--seed",     "5"};
+const std::vector<std::string> kSmall = {"bench",     "--ai",      "chaser", "--opponents",
+                                         "idle,wall", "--matches", "3",      "--duration",
+                                         "8",         "--seed",    "5"};
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
@@ -41,10 +41,11 @@ json without_timings(json j) {
 
 TEST(BenchCommand, TheJsonFollowsTheDocumentedSchema) {
   TempDir dir;
-  const ProcessResult r = run_susano(with(kSmall, {"--jobs", "2", "--json", (dir.path() / "r.json").string()}));
+  const ProcessResult r =
+      run_susano(with(kSmall, {"--jobs", "2", "--json", (dir.path() / "r.json").string()}));
   ASSERT_EQ(r.exit_code, 0) << r.describe();
-  const json schema =
-      json::parse(read_text_file(std::string(SUSANO_SOURCE_DIR) + "/scenarios/bench/bench_result.schema.json"));
+  const json schema = json::parse(
+      read_text_file(std::string(SUSANO_SOURCE_DIR) + "/scenarios/bench/bench_result.schema.json"));
   const json result = read_json(dir.path() / "r.json");
   const std::vector<std::string> errors = susano::test::validate_json_schema(schema, result);
   EXPECT_TRUE(errors.empty()) << errors.front();
@@ -79,7 +80,8 @@ TEST(BenchCommand, JobsAndMergedShardsGiveTheSameJsonApartFromTimings) {
 
 TEST(BenchCommand, BadInputIsNamedWithExitTwo) {
   TempDir dir;
-  const ProcessResult unknown = run_susano({"bench", "--ai", "chaser", "--opponents", "idle,nobody"});
+  const ProcessResult unknown =
+      run_susano({"bench", "--ai", "chaser", "--opponents", "idle,nobody"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.describe();
   EXPECT_NE(unknown.err.find("unknown opponent 'nobody' (controllers: chaser, idle"),
             std::string::npos)
@@ -95,7 +97,8 @@ TEST(BenchCommand, BadInputIsNamedWithExitTwo) {
   ASSERT_EQ(run_susano(with(kSmall, {"--shard", "1/2", "--json", file("a.json")})).exit_code, 0);
   std::vector<std::string> other_seed = kSmall;
   other_seed.back() = "9";  // --seed 9
-  ASSERT_EQ(run_susano(with(other_seed, {"--shard", "2/2", "--json", file("b.json")})).exit_code, 0);
+  ASSERT_EQ(run_susano(with(other_seed, {"--shard", "2/2", "--json", file("b.json")})).exit_code,
+            0);
   const ProcessResult mixed = run_susano({"bench", "merge", file("a.json"), file("b.json")});
   EXPECT_EQ(mixed.exit_code, 2) << mixed.describe();
   EXPECT_NE(mixed.err.find(file("b.json") + ": not a shard of the same run"), std::string::npos)
@@ -123,8 +126,8 @@ TEST(BenchCommand, CompareNamesItsTestsAndCanFailOnARegression) {
   TempDir dir;
   const auto file = [&](const char* name) { return (dir.path() / name).string(); };
   ASSERT_EQ(run_susano(with(kSmall, {"--json", file("a.json")})).exit_code, 0);
-  const ProcessResult r = run_susano({"bench", "compare", file("a.json"), file("a.json"),
-                                      "--fail-on-regression"});
+  const ProcessResult r =
+      run_susano({"bench", "compare", file("a.json"), file("a.json"), "--fail-on-regression"});
   EXPECT_EQ(r.exit_code, 0) << r.describe();
   EXPECT_NE(r.out.find("two-proportion z-test"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("paired t-test"), std::string::npos) << r.out;
@@ -133,16 +136,20 @@ TEST(BenchCommand, CompareNamesItsTestsAndCanFailOnARegression) {
 
 TEST(BenchCommand, TracesOfEveryMatchOrOfTheLostOnes) {
   // `idle` as the team under test loses now and then: both kinds of match are there.
-  const std::vector<std::string> losing = {"bench",      "--ai",      "idle", "--opponents",
-                                           "chaser,shooter", "--matches", "2", "--duration",
-                                           "30",         "--seed",    "5"};
+  const std::vector<std::string> losing = {
+      "bench", "--ai",   "idle", "--opponents", "chaser,shooter", "--matches", "2", "--duration",
+      "30",    "--seed", "5"};
   TempDir dir;
   const auto path = [&](const char* name) { return (dir.path() / name).string(); };
-  ASSERT_EQ(run_susano(with(losing, {"--traces", path("all"), "--json", path("r.json")})).exit_code, 0);
-  ASSERT_EQ(run_susano(with(losing, {"--traces", path("lost"), "--traces-of", "losses"})).exit_code, 0);
+  ASSERT_EQ(run_susano(with(losing, {"--traces", path("all"), "--json", path("r.json")})).exit_code,
+            0);
+  ASSERT_EQ(run_susano(with(losing, {"--traces", path("lost"), "--traces-of", "losses"})).exit_code,
+            0);
   std::set<std::string> all, lost, expected_lost;
-  for (const auto& e : std::filesystem::directory_iterator(path("all"))) all.insert(e.path().filename());
-  for (const auto& e : std::filesystem::directory_iterator(path("lost"))) lost.insert(e.path().filename());
+  for (const auto& e : std::filesystem::directory_iterator(path("all")))
+    all.insert(e.path().filename());
+  for (const auto& e : std::filesystem::directory_iterator(path("lost")))
+    lost.insert(e.path().filename());
   const json result = read_json(path("r.json"));
   for (const json& m : result["matches"]) {
     if (m["result"] == "loss") {
@@ -167,7 +174,8 @@ TEST(BenchCommand, TracesOfEveryMatchOrOfTheLostOnes) {
 TEST(BenchCommand, MarkdownAndPlotsAreWritten) {
   TempDir dir;
   const auto path = [&](const char* name) { return (dir.path() / name).string(); };
-  const ProcessResult r = run_susano(with(kSmall, {"--markdown", path("r.md"), "--plots", path("plots")}));
+  const ProcessResult r =
+      run_susano(with(kSmall, {"--markdown", path("r.md"), "--plots", path("plots")}));
   ASSERT_EQ(r.exit_code, 0) << r.describe();
   const std::string md = read_text_file(path("r.md"));
   EXPECT_NE(md.find("| idle | 3 |"), std::string::npos) << md;
@@ -187,9 +195,9 @@ TEST(BenchCommand, ARunSpreadWithGnuParallelMergesToTheOneRunResult) {
   const std::string d = dir.path().string();
   std::string args;
   for (const std::string& a : kSmall) args += " " + a;
-  const std::string command = "cd " + d + " && parallel --will-cite -S : -j 2 '" + SUSANO_EXECUTABLE +
-                              args + " --jobs 1 --no-progress --shard {}/3 --json " + d +
-                              "/shard{}.json > /dev/null' ::: 1 2 3";
+  const std::string command =
+      "cd " + d + " && parallel --will-cite -S : -j 2 '" + SUSANO_EXECUTABLE + args +
+      " --jobs 1 --no-progress --shard {}/3 --json " + d + "/shard{}.json > /dev/null' ::: 1 2 3";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   const ProcessResult m = run_susano({"bench", "merge", d + "/shard1.json", d + "/shard2.json",
                                       d + "/shard3.json", "--json", d + "/merged.json"});

@@ -178,7 +178,8 @@ TEST(BenchRun, AnyNumberOfWorkersAndMergedShardsGiveTheSameResult) {
     shards.push_back(parse_bench_json(bench_json(run_bench(s, registry, part)), "shard"));
     EXPECT_EQ(shards.back().matches.size(), 2u);
   }
-  const BenchResult merged = merge_bench_results({shards[2], shards[0], shards[1]}, {"c", "a", "b"});
+  const BenchResult merged =
+      merge_bench_results({shards[2], shards[0], shards[1]}, {"c", "a", "b"});
   EXPECT_EQ(without_timings(a), without_timings(merged));
   // Every match was played: the heat maps saw the ball in play.
   std::int64_t cells = 0;
@@ -211,7 +212,7 @@ TEST(BenchMerge, RefusesShardsThatDoNotBelongTogether) {
     EXPECT_NE(std::string(e.what()).find("b.json"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("matches (3 and 4)"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(merge_bench_results({a}, {"a.json"}), BenchInputError);     // 2/2 missing
+  EXPECT_THROW(merge_bench_results({a}, {"a.json"}), BenchInputError);               // 2/2 missing
   EXPECT_THROW(merge_bench_results({a, a}, {"a.json", "c.json"}), BenchInputError);  // twice
 }
 

@@ -15,10 +15,19 @@ class Validator {
 
   void check(const json& schema, const json& value, const std::string& where) {
     static const std::set<std::string> kIgnored = {"$schema", "title", "description", "$defs"};
-    static const std::set<std::string> kKnown = {
-        "$ref",     "type",    "const",   "enum",    "required", "properties",
-        "additionalProperties", "items",   "minItems", "maxItems", "minimum",
-        "maximum",  "pattern"};
+    static const std::set<std::string> kKnown = {"$ref",
+                                                 "type",
+                                                 "const",
+                                                 "enum",
+                                                 "required",
+                                                 "properties",
+                                                 "additionalProperties",
+                                                 "items",
+                                                 "minItems",
+                                                 "maxItems",
+                                                 "minimum",
+                                                 "maximum",
+                                                 "pattern"};
     for (const auto& [key, unused] : schema.items()) {
       if (kIgnored.count(key) == 0 && kKnown.count(key) == 0) {
         fail(where, "schema keyword '" + key + "' is not supported by this validator");
@@ -54,7 +63,8 @@ class Validator {
       }
     }
     if (value.is_string() && schema.contains("pattern")) {
-      if (!std::regex_search(value.get<std::string>(), std::regex(schema["pattern"].get<std::string>()))) {
+      if (!std::regex_search(value.get<std::string>(),
+                             std::regex(schema["pattern"].get<std::string>()))) {
         fail(where, value.dump() + " does not match " + schema["pattern"].dump());
       }
     }
