@@ -17,7 +17,8 @@ bool ball_may_be_played(Referee_Command command) {
 const PlayInput& MatchPlayInput::read(const sim::MatchTick& tick) {
   contacts_.clear();
   for (const sim::SimEvent& event : tick.sim_events) {
-    if (event.type == sim::SimEventType::kRobotCollision) continue;
+    // Only the ball's contacts: not collisions between robots, nor commands the radio lost.
+    if (event.type != sim::SimEventType::kTouch && event.type != sim::SimEventType::kKick) continue;
     BallContact c;
     c.kind = event.type == sim::SimEventType::kKick ? BallContact::Kind::kKick
                                                     : BallContact::Kind::kTouch;
