@@ -28,6 +28,25 @@ add_library(susano_ai
   roles/hungarian.cpp
   roles/role_assignment.cpp
   roles/time_cost.cpp
+  strategies/formation.cpp
+  strategies/formation_strategy.cpp
+  strategies/free_kick_ours_strategy.cpp
+  strategies/game_memory.cpp
+  strategies/halt_strategy.cpp
+  strategies/kickoff_ours_strategy.cpp
+  strategies/penalty_ours_strategy.cpp
+  strategies/penalty_theirs_strategy.cpp
+  strategies/placement_ours_strategy.cpp
+  strategies/role_table.cpp
+  strategies/running_strategy.cpp
+  strategies/set_piece_kicker.cpp
+  strategies/super_strategy.cpp
+  strategies/timeout_strategy.cpp
+  susano_ai.cpp
+  tactics/ball_tactics.cpp
+  tactics/goalie.cpp
+  tactics/kick_choice.cpp
+  tactics/robot_skills.cpp
   team_frame.cpp
   tracking/acceleration_estimator.cpp
   tracking/ball_filter.cpp

@@ -20,7 +20,7 @@
 #include "scenarios/runner/batch_run.h"
 #include "scenarios/runner/junit_report.h"
 #include "sim/trace_recorder.h"
-#include "sim/vision_realism.h"
+#include "sim/realism.h"
 
 namespace susano::cli {
 

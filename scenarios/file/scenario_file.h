@@ -14,7 +14,7 @@
 #include "scenario.pb.h"
 #include "scenarios/controller_registry.h"
 #include "scenarios/scripts/robot_script.h"
-#include "sim/vision_realism.h"
+#include "sim/realism.h"
 
 namespace susano::scenarios {
 
@@ -57,7 +57,7 @@ struct Scenario {
   std::string path;  // as given to load_scenario
   susano::scenario::Scenario file;
   FieldGeometry field;
-  sim::VisionRealism realism;
+  sim::Realism realism;
   BallModelParams ball_model;
   TeamPlan blue;
   TeamPlan yellow;

@@ -61,3 +61,13 @@ susano_add_test(NAME ai_evaluation_tests
     evaluation/threat_test.cpp
   LIBS susano_ai)
 target_include_directories(ai_evaluation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The strategies: lock-step situations and whole matches with the referee (linking the simulator
+# and the scripted opponents).
+susano_add_test(NAME ai_strategy_tests
+  SOURCES
+    allocation_counter.cpp
+    strategies/ai_match.cpp
+    strategies/play_doubles.cpp
+    strategies/situations_test.cpp
+  LIBS susano_ai susano_sim susano_scenarios)
+target_include_directories(ai_strategy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

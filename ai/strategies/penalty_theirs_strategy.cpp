@@ -1,0 +1,45 @@
+#include "ai/strategies/penalty_theirs_strategy.h"
+
+#include <algorithm>
+
+#include "ai/plays/move_play.h"
+#include "ai/strategies/formation.h"
+
+namespace susano::ai {
+
+namespace {
+/// [m] the keeper's centre this far in front of our goal line: within the referee's robot radius
+/// of the line (the keeper is on it) with room for control errors.
+constexpr double kKeeperLineOffset = 0.03;
+/// [m] kept between the keeper's side and a goal post.
+constexpr double kPostClearance = 0.03;
+}  // namespace
+
+void PenaltyTheirsStrategy::plan(StrategyContext& context, TeamPlan& plan) {
+  const WorldState& world = context.world;
+  const FormationParams& fp = context.params.strategies.formation;
+  const Vec2 ball = world.ball.position;
+  const double post = world.field.goal_width / 2.0 - context.params.robot.radius - kPostClearance;
+  for (const TrackedRobot& r : world.ours) {
+    if (!context.is_keeper(r)) continue;
+    // On the goal line, across from the ball.
+    const Vec2 spot(-world.field.half_length() + kKeeperLineOffset,
+                    std::clamp(ball.y(), -post, post));
+    const PlayContext pc = context.play_context(r, context.rules_for(r));
+    context.skills.begin(r.id, "Goalie");
+    plan.add(r.id, "Goalie", move_facing_ball(pc, spot), PlanOrder::kKeeper);
+  }
+  table_.clear();
+  const double x = ball.x() + context.params.rules.penalty_behind_distance +
+                   context.params.robot.radius + fp.penalty_extra_distance;
+  const int n = field_robot_count(context);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 spot(x, (i - 0.5 * (n - 1)) * fp.line_spacing);
+    table_.add(kLineRoleKey + static_cast<std::uint32_t>(i), 0,
+               inside_field(world.field, spot, fp.field_margin));
+  }
+  table_.solve(context);
+  plan_formation(context, table_, plan);
+}
+
+}  // namespace susano::ai

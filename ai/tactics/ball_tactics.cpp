@@ -1,0 +1,115 @@
+#include "ai/tactics/ball_tactics.h"
+
+#include "ai/plays/move_play.h"
+
+namespace susano::ai {
+
+namespace {
+
+/// A ball that trapping started on must slow below this fraction of the kick play's limit
+/// before the kick starts, so that a speed near the limit does not toggle the two every tick.
+constexpr double kTrapExitFraction = 0.7;
+/// [m] a ball this close to the placement point needs no turn towards it.
+constexpr double kPlacementNear = 0.05;
+
+bool same_decision(const HeldKick& held, const KickChoice& c, double tolerance) {
+  return held.valid && held.tactic == c.tactic && held.goal.chip == c.goal.chip &&
+         (held.goal.aim - c.goal.aim).norm() < tolerance &&
+         (!c.pass || (held.has_receiver && held.receiver == c.receiver));
+}
+
+}  // namespace
+
+BallTacticResult kick_ball(StrategyContext& context, const TrackedRobot& robot,
+                           const MotionConstraints& constraints,
+                           std::span<const PassRating> passes) {
+  const AttackParams& ap = context.params.strategies.attack;
+  const double now = context.world.time;
+  const KickChoice fresh = choose_kick(context, robot, passes);
+  // The tactic name is the held one while it holds, so that the plays keep their state.
+  RobotSkills& s = context.skills.of(robot.id);
+  KickChoice choice = fresh;
+  const bool holding =
+      s.held.valid && (s.tactic == "MovePosShoot" || s.tactic == "SendPass") &&
+      (now - s.held.since < ap.decision_hold || same_decision(s.held, fresh, ap.aim_tolerance));
+  if (holding) {
+    choice.goal = s.held.goal;
+    choice.tactic = s.held.tactic;
+    choice.pass = s.held.has_receiver;
+    choice.receiver = s.held.receiver;
+  }
+  RobotSkills& skills = context.skills.begin(robot.id, choice.tactic);
+  if (!holding || !skills.held.valid) {
+    if (skills.held.valid) skills.kick.reset();
+    skills.held = HeldKick{true, choice.goal, choice.tactic, choice.receiver, choice.pass, now};
+  }
+  const PlayContext pc = context.play_context(robot, constraints);
+  BallTacticResult r;
+  r.command = skills.kick.update(pc, choice.goal);
+  r.tactic = choice.tactic;
+  r.kicked = skills.kick.status() == PlayStatus::kDone;
+  if (skills.kick.status() == PlayStatus::kFailed) {
+    skills.kick.reset();
+    skills.held.valid = false;
+  }
+  r.choice = choice;
+  return r;
+}
+
+BallTacticResult take_ball(StrategyContext& context, const TrackedRobot& robot,
+                           const MotionConstraints& constraints,
+                           std::span<const PassRating> passes) {
+  const TrackedBall& ball = context.world.ball;
+  const double limit = context.params.kick.max_ball_speed_to_kick;
+  const bool trapping = context.skills.of(robot.id).tactic == "PickBall";
+  const double speed = ball.velocity.norm();
+  const bool moving = ball.flying || speed > (trapping ? kTrapExitFraction * limit : limit);
+  if (!moving) return kick_ball(context, robot, constraints, passes);
+  RobotSkills& s = context.skills.begin(robot.id, "PickBall");
+  const PlayContext pc = context.play_context(robot, constraints);
+  BallTacticResult r;
+  r.command = s.trap.update(pc, std::nullopt);
+  r.tactic = "PickBall";
+  r.held = s.trap.status() == PlayStatus::kDone;
+  if (s.trap.status() == PlayStatus::kFailed) s.trap.reset();
+  return r;
+}
+
+BallTacticResult receive_ball(StrategyContext& context, const TrackedRobot& robot,
+                              const Vec2& point) {
+  RobotSkills& s = context.skills.begin(robot.id, "ReceiveBall");
+  const PlayContext pc = context.play_context(robot, context.rules_for(robot));
+  BallTacticResult r;
+  r.command = s.trap.update(pc, point);
+  r.tactic = "ReceiveBall";
+  r.held = s.trap.status() == PlayStatus::kDone;
+  if (s.trap.status() == PlayStatus::kFailed) s.trap.reset();
+  return r;
+}
+
+BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
+                            const Vec2& point) {
+  RobotSkills& s = context.skills.begin(robot.id, "PlaceBall");
+  MotionConstraints c = context.rules_for(robot);
+  const PlayContext pc = context.play_context(robot, c);
+  BallTacticResult r;
+  r.tactic = "PlaceBall";
+  if (s.placed) {
+    // Placed: wait where the play left the robot, facing the ball.
+    r.command = move_facing_ball(pc, s.park);
+    return r;
+  }
+  const Vec2 to_point = point - context.world.ball.position;
+  const double orientation =
+      to_point.norm() > kPlacementNear ? angle_of(to_point) : robot.orientation;
+  r.command = s.dribble.update(pc, point, orientation);
+  if (s.dribble.status() == PlayStatus::kDone) {
+    s.placed = true;
+    s.park = robot.position;
+  } else if (s.dribble.status() == PlayStatus::kFailed) {
+    s.dribble.reset();
+  }
+  return r;
+}
+
+}  // namespace susano::ai

@@ -1,0 +1,58 @@
+// The stateful plays of one robot (kick, trap, dribble) and the tactic it ran last, kept from
+// tick to tick; the plays start over when the robot's tactic changes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "ai/ai_params.h"
+#include "ai/plays/dribble_play.h"
+#include "ai/plays/kick_play.h"
+#include "ai/plays/trap_play.h"
+
+namespace susano::ai {
+
+/// A kick decision held over ticks (shot or pass, where to).
+struct HeldKick {
+  bool valid = false;
+  KickGoal goal;
+  std::string_view tactic;  // "MovePosShoot" or "SendPass"
+  std::uint32_t receiver = 0;
+  bool has_receiver = false;
+  double since = 0.0;  // [s] observation time of the decision
+};
+
+/// One robot's plays and memory.
+struct RobotSkills {
+  explicit RobotSkills(const AiParams& params = {})
+      : kick(params.kick), trap(params.trap), dribble(params.dribble) {}
+  KickPlay kick;
+  TrapPlay trap;
+  DribblePlay dribble;
+  HeldKick held;             // the kick decision the robot works on
+  std::string_view tactic;   // the tactic of the last tick it was given one
+  bool placed = false;       // PlaceBall: the dribble play reported the ball placed
+  Vec2 park = Vec2::Zero();  // [m] PlaceBall: where it waits once placed
+};
+
+/// The skills of every robot id of ours.
+class SkillBank {
+ public:
+  static constexpr std::size_t kSlots = 16;  // robot ids 0..15
+
+  explicit SkillBank(const AiParams& params = {});
+
+  /// Robot `id`'s skills for tactic `tactic` this tick: its plays and held decisions start over
+  /// when the tactic differs from the last one it ran.
+  RobotSkills& begin(std::uint32_t id, std::string_view tactic);
+  /// Robot `id`'s skills without changing its tactic.
+  RobotSkills& of(std::uint32_t id) { return slots_[id < kSlots ? id : kSlots - 1]; }
+  /// Every robot starts over (a new match or side).
+  void reset();
+
+ private:
+  std::array<RobotSkills, kSlots> slots_;
+};
+
+}  // namespace susano::ai

@@ -1,0 +1,109 @@
+#include "ai_match.h"
+
+#include <array>
+#include <sstream>
+#include <string_view>
+
+#include "sim/realism.h"
+#include "sim/referee/game_events.h"
+
+namespace susano::ai::testing {
+
+namespace {
+constexpr double kStopMaxSpeed = 1.5;      // [m/s] rules 5.1.1
+constexpr double kStopBallDistance = 0.5;  // [m] rules 5.1.1, robot side to ball
+/// [m] the referee's tolerance on distances (RefereeConfig::distance_tolerance is 0.05; this
+/// judges tighter).
+constexpr double kDistanceTolerance = 0.02;
+
+constexpr std::array<std::string_view, 9> kAvoidable = {"ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA",
+                                                        "BOT_TOO_FAST_IN_STOP",
+                                                        "DEFENDER_TOO_CLOSE_TO_KICK_POINT",
+                                                        "ATTACKER_TOUCHED_BALL_IN_DEFENSE_AREA",
+                                                        "DEFENDER_IN_DEFENSE_AREA",
+                                                        "BOT_CRASH_UNIQUE",
+                                                        "BOT_INTERFERED_PLACEMENT",
+                                                        "ATTACKER_DOUBLE_TOUCHED_BALL",
+                                                        "BOT_KICKED_BALL_TOO_FAST"};
+
+}  // namespace
+
+int RuleReport::avoidable_fouls() const {
+  int n = 0;
+  for (const std::string_view t : kAvoidable) {
+    const auto it = fouls.find(std::string(t));
+    if (it != fouls.end()) n += it->second;
+  }
+  return n;
+}
+
+std::string RuleReport::describe() const {
+  std::ostringstream out;
+  out << "fouls:";
+  for (const auto& [k, v] : fouls) out << " " << k << "=" << v;
+  out << "; halt moving ticks " << halt_moving << ", stop too fast ticks " << stop_too_fast
+      << ", stop too close ticks " << stop_too_close << " (closest " << worst_stop_distance
+      << " m, fastest " << worst_stop_speed << " m/s); placements " << placements_succeeded << "/"
+      << placements << " (failed " << placements_failed << "); goals " << goals;
+  return out.str();
+}
+
+void RuleObserver::on_tick(const sim::MatchTick& tick) {
+  const Referee& ref = tick.referee;
+  if (!started_ || ref.command_counter() != last_command_) {
+    started_ = true;
+    last_command_ = ref.command_counter();
+    command_since_ = tick.time;
+    const Referee_Command c = ref.command();
+    if ((team_ == TeamColor::kBlue && c == Referee_Command_BALL_PLACEMENT_BLUE) ||
+        (team_ == TeamColor::kYellow && c == Referee_Command_BALL_PLACEMENT_YELLOW)) {
+      ++report_.placements;
+    }
+  }
+  for (const GameEvent& e : tick.game_events) {
+    if (sim::event_team(e) != team_) continue;
+    const std::string type = GameEvent_Type_Name(e.type());
+    if (e.type() == GameEvent::PLACEMENT_SUCCEEDED) {
+      ++report_.placements_succeeded;
+    } else if (e.type() == GameEvent::PLACEMENT_FAILED) {
+      ++report_.placements_failed;
+    } else if (e.type() == GameEvent::GOAL) {
+      ++report_.goals;
+    } else {
+      ++report_.fouls[type];
+    }
+  }
+  if (tick.time - command_since_ < kGrace) return;
+  const Referee_Command c = ref.command();
+  const bool halt = c == Referee_Command_HALT;
+  const bool stop = c == Referee_Command_STOP;
+  if (!halt && !stop) return;
+  const Vec2 ball = tick.simulator.ball().position;
+  bool moving = false, fast = false, close = false;
+  for (const sim::RobotState& r : tick.simulator.robots()) {
+    if (r.id.team != team_) continue;
+    const double speed = r.velocity.norm();
+    if (halt && speed > kHaltSpeed) moving = true;
+    if (stop) {
+      const double side = (r.position - ball).norm() - radius_;
+      report_.worst_stop_distance = std::min(report_.worst_stop_distance, side);
+      report_.worst_stop_speed = std::max(report_.worst_stop_speed, speed);
+      if (speed > kStopMaxSpeed) fast = true;
+      if (side < kStopBallDistance - kDistanceTolerance) close = true;
+    }
+  }
+  report_.halt_moving += moving;
+  report_.stop_too_fast += fast;
+  report_.stop_too_close += close;
+}
+
+sim::MatchConfig ai_match_config(Division division, double duration, std::uint64_t seed) {
+  sim::MatchConfig config = sim::MatchConfig::for_division(division);
+  config.referee.automatic_ball_placement = false;  // --ball-placement teams
+  config.duration = duration;
+  config.realism = *sim::realism_preset("realistic");
+  config.seed = seed;
+  return config;
+}
+
+}  // namespace susano::ai::testing
