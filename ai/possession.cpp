@@ -94,6 +94,7 @@ PossessionFinder::PossessionFinder(PossessionParams params) : params_(params) {
 void PossessionFinder::reset() {
   report_ = PossessionReport{};
   started_ = false;
+  last_time_ = 0.0;
   friends_.clear();
   opponents_.clear();
 }
@@ -117,8 +118,15 @@ Possession PossessionFinder::update(const WorldState& world) {
   if (!std::isfinite(r.velocity.speed)) r.velocity = {};
   const double v_prev = started_ ? report_.filtered_speed : r.velocity.speed;
   r.previous_filtered_speed = v_prev;
-  r.filtered_speed = filter_speed(v_prev, r.velocity.speed, params_.alpha);
+  double alpha = params_.alpha;
+  if (params_.time_constant > 0.0) {
+    // Per time (Susano, docs/ai.md section 3): the same weight per second at any update rate.
+    const double dt = started_ ? world.time - last_time_ : 0.0;
+    alpha = dt > 0.0 ? 1.0 - std::exp(-dt / params_.time_constant) : 0.0;
+  }
+  r.filtered_speed = filter_speed(v_prev, r.velocity.speed, alpha);
   started_ = true;
+  last_time_ = world.time;
 
   // TDP eq. (3)-(6), for annotations on every update.
   const Vec2& ball = world.ball.position;

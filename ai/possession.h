@@ -20,10 +20,15 @@ std::string_view to_string(Possession possession);
 
 /// The finder's constants, with the seed's values as defaults.
 struct PossessionParams {
-  /// TDP eq. (2): filtering coefficient alpha = 0.005, the weight of the newest speed sample.
-  /// Applied once per update (per AI tick): at 66.7 Hz the filter's time constant is about
-  /// 1 / (alpha f) = 3 s. The seed does not say at which rate it ran.
+  /// TDP eq. (2): filtering coefficient alpha = 0.005, the weight of the newest speed sample,
+  /// applied once per update when time_constant is 0 (the seed's literal form). At 66.7 Hz its
+  /// time constant 1 / (alpha f) is 3 s, which loses a pass (docs/ai.md section 3).
   double alpha = 0.005;
+  /// [s] Susano: eq. (2) per time instead of per update, alpha = 1 - exp(-dt / tau) for the dt
+  /// since the last update, with tau = time_constant (0: per update, `alpha`). 0.05 s: a kick is
+  /// seen on its first tick, while the kicker still owns the ball, and a ball stopped from
+  /// 6.5 m/s is rated again 0.15 s later (docs/ai.md section 3).
+  double time_constant = 0.05;
   /// TDP section 2.2 and eq. (8): speed threshold V_stop = 0.3 m/s [m/s].
   double stop_speed = 0.3;
   /// TDP eq. (3): limit distance of ball domination L_limit = 500 mm [m].
@@ -121,7 +126,8 @@ class PossessionFinder {
  private:
   PossessionParams params_;
   PossessionReport report_;
-  bool started_ = false;  // the filter holds a value
+  bool started_ = false;    // the filter holds a value
+  double last_time_ = 0.0;  // [s] world time of the last update with a visible ball
   std::vector<RobotPossessionEvaluation> friends_;
   std::vector<RobotPossessionEvaluation> opponents_;
 };

@@ -178,7 +178,9 @@ TEST(PossessionFinder, EqualRatingsAreAmbiguous) {
 
 TEST(PossessionFinder, SeedFilterCrossesVStopOnTheThirteenthTickOfA5MpsKick) {
   // From rest, V_n = 5 (1 - 0.995^n): n = 12 gives 0.291886, n = 13 gives 0.315427 > 0.3.
-  PossessionFinder finder;
+  PossessionParams per_update;
+  per_update.time_constant = 0.0;  // the seed's literal eq. (2)
+  PossessionFinder finder(per_update);
   WorldState w = world_with_ball(Vec2(0.0, 0.0));
   finder.update(w);
   EXPECT_EQ(finder.report().filtered_speed, 0.0);
@@ -202,6 +204,7 @@ TEST(PossessionFinder, SeedFilterCrossesVStopOnTheThirteenthTickOfA5MpsKick) {
 PossessionParams fast_filter() {
   PossessionParams p;
   p.alpha = 0.5;
+  p.time_constant = 0.0;
   return p;
 }
 
@@ -313,6 +316,85 @@ TEST(PossessionFinder, FilterStartsAtTheFirstSpeedAndResetForgets) {
   EXPECT_TRUE(finder.friends().empty());
   w.ball.velocity = Vec2::Zero();
   EXPECT_EQ(finder.update(w), Possession::kFriend);
+}
+
+/// A pass at the default settings, ticked at the AI's 66.7 Hz: the ball rests at the kicker's
+/// dribbler for 0.5 s, is kicked at 4 m/s (the tracked speed rising over two ticks) and rolls
+/// (0.5 m/s^2) to a robot facing it at `receiver_x` [m], which stops it within 0.1 s. The
+/// tracked speed carries +-0.03 m/s of noise. Calls `check(time since the kick, estimate,
+/// received: the time since the reception began, or a negative number before)`.
+template <class Check>
+void play_pass(bool receiver_ours, double receiver_x, Check check) {
+  constexpr double kDt = 0.015, kKickSpeed = 4.0, kDeceleration = 0.5, kNoise = 0.03;
+  constexpr double kStopTime = 0.1;
+  PossessionFinder finder;
+  WorldState w = world_with_ball(Vec2(-0.9, 0.0));
+  w.ours.push_back(robot(0, true, Vec2(-1.0, 0.0), 0.0));
+  w.theirs.push_back(robot(7, false, Vec2(0.0, 2.0), -kPi / 2.0));
+  if (receiver_ours) {
+    w.ours.push_back(robot(1, true, Vec2(receiver_x, 0.0), kPi));
+  } else {
+    w.theirs.push_back(robot(5, false, Vec2(receiver_x, 0.0), kPi));
+  }
+  const double stop_x = receiver_x - 0.1;  // at the receiver's dribbler
+  double speed = 0.0, x = -0.9, kick = 0.5, received = -1.0;
+  for (int n = 0; n < 200; ++n) {
+    w.time = n * kDt;
+    if (w.time >= kick) {
+      const double k = w.time - kick;
+      if (received < 0.0) {
+        speed = k < 2 * kDt ? kKickSpeed * (k / kDt + 1) / 3.0 : speed - kDeceleration * kDt;
+        if (x >= stop_x) received = w.time;
+      } else {
+        speed = std::max(0.0, speed - kDt * 4.0 / kStopTime);
+      }
+      x = std::min(stop_x, x + speed * kDt);
+    }
+    w.ball.position = Vec2(x, 0.0);
+    w.ball.velocity = Vec2(speed + (n % 2 == 0 ? kNoise : -kNoise), 0.0);
+    const Possession p = finder.update(w);
+    if (w.time >= kick) check(w.time - kick, p, received < 0.0 ? -1.0 : w.time - received);
+  }
+}
+
+TEST(PossessionFinder, AFriendlyPassStaysFriendFromKickToReception) {
+  int checked = 0;
+  play_pass(true, 1.0, [&](double since_kick, Possession p, double received) {
+    EXPECT_EQ(p, Possession::kFriend) << since_kick << " s after the kick, " << received;
+    ++checked;
+  });
+  EXPECT_GT(checked, 100);
+}
+
+TEST(PossessionFinder, AnInterceptionTurnsOpponentWithinAThirdOfASecond) {
+  double turned = -1.0;
+  play_pass(false, 0.3, [&](double, Possession p, double received) {
+    if (received < 0.0) {
+      EXPECT_NE(p, Possession::kOpponent);
+    } else if (p == Possession::kOpponent && turned < 0.0) {
+      turned = received;
+    }
+  });
+  ASSERT_GE(turned, 0.0);
+  EXPECT_LE(turned, 0.3);
+}
+
+TEST(PossessionFinder, TheSeedsPerTickFilterLosesThePass) {
+  // Why the default is per time: alpha = 0.005 per 15 ms tick sees the kick 0.27 s late, when
+  // the kicker is out of reach of the ball, and the pass turns ambiguous.
+  PossessionParams seed;
+  seed.time_constant = 0.0;
+  PossessionFinder finder(seed);
+  WorldState w = world_with_ball(Vec2(-0.9, 0.0));
+  w.ours.push_back(robot(0, true, Vec2(-1.0, 0.0), 0.0));
+  EXPECT_EQ(finder.update(w), Possession::kFriend);
+  bool lost = false;
+  for (int n = 1; n < 40; ++n) {
+    w.ball.position.x() += 4.0 * 0.015;
+    w.ball.velocity = Vec2(4.0, 0.0);
+    lost = lost || finder.update(w) != Possession::kFriend;
+  }
+  EXPECT_TRUE(lost);
 }
 
 TEST(PossessionFinder, UpdateDoesNotAllocate) {

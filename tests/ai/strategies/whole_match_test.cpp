@@ -1,0 +1,81 @@
+// Whole 10-minute matches of the Susano AI under realistic vision with the teams placing the
+// ball: against idle and itself (Division B) and against chaser (Division A). The referee records
+// no avoidable foul by the AI (STOP speed and distance, free-kick distance, defense areas, unique
+// crashes, ...); judged from the ground truth after the 2 s grace, no AI robot is within 0.5 m of
+// the ball or faster than 1.5 m/s in STOP or moving in HALT; the AI places the ball itself.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "ai/susano_ai.h"
+#include "ai_match.h"
+#include "scenarios/scripted/controller_registry.h"
+#include "sim/match.h"
+
+namespace susano::ai::testing {
+namespace {
+
+/// [s] simulated time a 10-minute match may take at most (stoppages and the break included).
+constexpr double kMatchTimeLimit = 3600.0;
+
+struct Played {
+  sim::MatchSummary summary;
+  RuleReport blue;
+  RuleReport yellow;
+};
+
+Played play(Division division, const char* opponent, std::uint64_t seed) {
+  SusanoAi blue;
+  std::unique_ptr<Controller> yellow_scripted;
+  std::unique_ptr<SusanoAi> yellow_ai;
+  Controller* yellow = nullptr;
+  if (std::string_view(opponent) == "ai") {
+    yellow_ai = std::make_unique<SusanoAi>();
+    yellow = yellow_ai.get();
+  } else {
+    yellow_scripted = scenarios::make_controller(opponent, TeamColor::kYellow);
+    yellow = yellow_scripted.get();
+  }
+  sim::Match match(ai_match_config(division, kMatchTimeLimit, seed), blue, *yellow);
+  const double radius = AiParams{}.robot.radius;
+  RuleObserver b(TeamColor::kBlue, radius), y(TeamColor::kYellow, radius);
+  match.add_observer(b);
+  match.add_observer(y);
+  Played p{match.run(), b.report(), y.report()};
+  std::printf("%s vs %s seed %llu: %u-%u, %s; blue %s; yellow %s\n",
+              division == Division::kA ? "A" : "B", opponent,
+              static_cast<unsigned long long>(seed), p.summary.blue_score,
+              p.summary.yellow_score, p.summary.final_stage.c_str(), p.blue.describe().c_str(),
+              p.yellow.describe().c_str());
+  return p;
+}
+
+void expect_legal(const RuleReport& r) {
+  EXPECT_EQ(r.avoidable_fouls(), 0) << r.describe();
+  EXPECT_EQ(r.halt_moving, 0) << r.describe();
+  EXPECT_EQ(r.stop_too_fast, 0) << r.describe();
+  EXPECT_EQ(r.stop_too_close, 0) << r.describe();
+}
+
+TEST(WholeMatch, AiAgainstIdleDivisionB) {
+  const Played p = play(Division::kB, "idle", 1);
+  EXPECT_EQ(p.summary.final_stage, "POST_GAME");
+  expect_legal(p.blue);
+}
+
+TEST(WholeMatch, AiAgainstAiDivisionB) {
+  const Played p = play(Division::kB, "ai", 2);
+  EXPECT_EQ(p.summary.final_stage, "POST_GAME");
+  expect_legal(p.blue);
+  expect_legal(p.yellow);
+}
+
+TEST(WholeMatch, AiAgainstChaserDivisionA) {
+  const Played p = play(Division::kA, "chaser", 3);
+  EXPECT_EQ(p.summary.final_stage, "POST_GAME");
+  expect_legal(p.blue);
+}
+
+}  // namespace
+}  // namespace susano::ai::testing
