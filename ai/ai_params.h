@@ -79,9 +79,11 @@ struct StrategyParams {
   /// when we have it (Division B has 6 robots: keeper, ball, 2 defenders, 2 supporters).
   int defenders_defending = 2;
   int defenders_attacking = 1;
-  /// [s] after NORMAL_START of our free kick or kickoff, the kicker waits this long before it
-  /// strikes (0: at once); the rules allow 5 s (A) / 10 s (B).
-  double set_piece_delay = 0.0;
+  /// [m/s] top speed of every robot while the game is stopped or a set piece is prepared or
+  /// taken (everything but RUNNING and HALT): the referee calls a crash faster than 1.5 m/s
+  /// relative a foul of the faster robot (rules 8.4.2), and robots of both teams cross the field
+  /// to their positions then. Susano's choice: the STOP speed.
+  double set_piece_max_speed = 1.5;
 };
 
 /// The whole AI.

@@ -10,7 +10,7 @@ namespace susano::ai {
 namespace {
 /// [m] the keeper's centre this far in front of our goal line: within the referee's robot radius
 /// of the line (the keeper is on it) with room for control errors.
-constexpr double kKeeperLineOffset = 0.03;
+constexpr double kKeeperLineOffset = 0.04;
 /// [m] kept between the keeper's side and a goal post.
 constexpr double kPostClearance = 0.03;
 }  // namespace
@@ -25,7 +25,10 @@ void PenaltyTheirsStrategy::plan(StrategyContext& context, TeamPlan& plan) {
     // On the goal line, across from the ball.
     const Vec2 spot(-world.field.half_length() + kKeeperLineOffset,
                     std::clamp(ball.y(), -post, post));
-    const PlayContext pc = context.play_context(r, context.rules_for(r));
+    // The goal's mouth is no obstacle here: on the line the keeper's back reaches into it.
+    MotionConstraints c = context.rules_for(r);
+    c.field_bound = FieldBound::kNone;
+    const PlayContext pc = context.play_context(r, c);
     context.skills.begin(r.id, "Goalie");
     plan.add(r.id, "Goalie", move_facing_ball(pc, spot), PlanOrder::kKeeper);
   }

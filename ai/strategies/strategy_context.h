@@ -30,9 +30,15 @@ struct StrategyContext {
 
   /// True for the referee's goalkeeper of ours.
   bool is_keeper(const TrackedRobot& robot) const { return robot.id == world.our_keeper; }
-  /// The rules' constraints on `robot` in this tick's situation.
+  /// The rules' constraints on `robot` in this tick's situation, with the set pieces' speed
+  /// cap (StrategyParams::set_piece_max_speed) outside RUNNING.
   MotionConstraints rules_for(const TrackedRobot& robot) const {
-    return rule_constraints(world.situation, is_keeper(robot), world, params.rules);
+    MotionConstraints c = rule_constraints(world.situation, is_keeper(robot), world, params.rules);
+    if (world.situation != GameSituation::kRunning && world.situation != GameSituation::kHalt &&
+        !c.max_speed) {
+      c.max_speed = params.strategies.set_piece_max_speed;
+    }
+    return c;
   }
   /// The play context of `robot` under `constraints`.
   PlayContext play_context(const TrackedRobot& robot, const MotionConstraints& constraints) const {

@@ -14,14 +14,27 @@ namespace {
 
 constexpr double kTick = 0.015;  // [s] one match tick (3 x 5 ms)
 
-/// A match of the AI (blue) against `opponent` (yellow), stepped by the test.
+/// An opponent that sends nothing: its robots stand where the match put them.
+class StandStill : public Controller {
+ public:
+  std::string name() const override { return "stand-still"; }
+  void tick(const Observation&, TeamCommand&) override {}
+};
+
+/// A match of the AI (blue) against `opponent` (yellow; "still": StandStill), stepped by the test.
 struct Harness {
   explicit Harness(std::uint64_t seed, const char* opponent = "idle",
                    Division division = Division::kB)
-      : yellow(scenarios::make_controller(opponent, TeamColor::kYellow)),
+      : yellow(std::string_view(opponent) == "still"
+                   ? std::make_unique<StandStill>()
+                   : scenarios::make_controller(opponent, TeamColor::kYellow)),
         match(ai_match_config(division, 3600.0, seed), blue, *yellow),
         rules(TeamColor::kBlue, AiParams{}.robot.radius) {
     match.add_observer(rules);
+    // In the first half, stopped: the test sets the commands (no kickoff of the stage's own).
+    match.tick();
+    match.referee().set_stage(Referee_Stage_NORMAL_FIRST_HALF);
+    match.referee().set_command(Referee_Command_STOP);
   }
   void run(double seconds) {
     for (int i = 0; i < static_cast<int>(seconds / kTick); ++i) match.tick();
@@ -30,6 +43,32 @@ struct Harness {
   void command(Referee_Command c, std::optional<Vec2> position = std::nullopt) {
     ASSERT_TRUE(match.referee().set_command(c, position));
   }
+  void place_ball(double x, double y) {
+    sim::BallTeleport b;
+    b.x = x;
+    b.y = y;
+    b.z = 0.0;
+    b.vx = 0.0;
+    b.vy = 0.0;
+    b.vz = 0.0;
+    b.teleport_safely = true;
+    ASSERT_FALSE(match.teleport_ball(b).has_value());
+  }
+  /// Runs `seconds` [s], calling `check(robot)` for every blue robot on every tick.
+  template <class Check>
+  void run_checking(double seconds, Check check) {
+    for (int i = 0; i < static_cast<int>(seconds / kTick); ++i) {
+      match.tick();
+      for (const sim::RobotState& r : match.simulator().robots()) {
+        if (r.id.team == TeamColor::kBlue) check(r);
+      }
+    }
+  }
+  Vec2 ball() const { return match.simulator().ball().position; }
+  const FieldGeometry& field() const { return match.geometry(); }
+  std::uint32_t keeper() const { return match.referee().message().blue().goalkeeper(); }
+  int fouls() const { return h_fouls(); }
+  int h_fouls() const { return rules.report().avoidable_fouls(); }
   double max_blue_speed() const {
     double v = 0.0;
     for (const sim::RobotState& r : match.simulator().robots()) {
@@ -69,6 +108,84 @@ TEST_P(Situations, StopKeepsSlowAndAwayFromTheBall) {
   EXPECT_EQ(r.stop_too_fast, 0) << r.describe();
   EXPECT_EQ(r.stop_too_close, 0) << r.describe();
   EXPECT_EQ(r.avoidable_fouls(), 0) << r.describe();
+}
+
+TEST_P(Situations, TheirKickoffInOurHalfOutsideTheCentreCircle) {
+  Harness h(GetParam());
+  h.command(Referee_Command_STOP);
+  h.run(3.0);
+  h.command(Referee_Command_PREPARE_KICKOFF_YELLOW);
+  h.run(kGrace);
+  const double r = AiParams{}.robot.radius;
+  // Blue defends -x in the first half: its half is x < 0.
+  h.run_checking(2.0, [&](const sim::RobotState& robot) {
+    EXPECT_LE(robot.position.x(), -r) << robot.id.id;
+    EXPECT_GE((robot.position - h.ball()).norm(), h.field().center_circle_radius + r)
+        << robot.id.id;
+  });
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
+TEST_P(Situations, TheirFreeKickHalfAMetreFromTheBallAndAWall) {
+  Harness h(GetParam());
+  h.place_ball(-1.5, 1.0);
+  h.command(Referee_Command_STOP);
+  h.run(3.0);
+  h.command(Referee_Command_DIRECT_FREE_YELLOW);
+  const double r = AiParams{}.robot.radius;
+  int in_wall = 0;
+  h.run_checking(3.0, [&](const sim::RobotState& robot) {
+    const double side = (robot.position - h.ball()).norm() - r;
+    EXPECT_GE(side, 0.5 - 0.02) << robot.id.id;
+    // A wall robot on the line from the ball to our goal, within a metre of the ball.
+    const Segment to_goal{h.ball(), h.field().goal_center(-1)};
+    if (side < 1.0 && to_goal.distance_to(robot.position) < 0.2) ++in_wall;
+  });
+  EXPECT_GT(in_wall, 0);
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
+TEST_P(Situations, TheirPenaltyKeeperOnTheLineOthersBehindTheBall) {
+  Harness h(GetParam(), "still");
+  const double mark = -h.field().half_length() + h.field().goal_center_to_penalty_mark;
+  h.place_ball(mark, 0.0);
+  h.command(Referee_Command_STOP);
+  h.run(3.0);
+  h.command(Referee_Command_PREPARE_PENALTY_YELLOW);
+  // 8 s to get there at the set pieces' 1.5 m/s, as long as the referee waits (the idle kicking
+  // team is never ready).
+  for (int i = 0; i < 533 && h.match.referee().command() == Referee_Command_PREPARE_PENALTY_YELLOW;
+       ++i) {
+    h.match.tick();
+  }
+  for (const sim::RobotState& robot : h.match.simulator().robots()) {
+    if (robot.id.team != TeamColor::kBlue) continue;
+    if (robot.id.id == h.keeper()) {
+      EXPECT_LE(std::abs(robot.position.x() + h.field().half_length()), 0.09)
+          << h.blue.navigator().result(robot.id.id).target.transpose() << " / "
+          << h.blue.plan().find(robot.id.id)->command.move.target.transpose();
+      EXPECT_LE(std::abs(robot.position.y()), h.field().goal_width / 2.0);
+    } else {
+      EXPECT_GT(robot.position.x(), mark + 1.0)
+          << robot.id.id << " " << h.blue.navigator().result(robot.id.id).target.transpose()
+          << " / " << h.blue.plan().find(robot.id.id)->command.move.target.transpose() << " at "
+          << robot.position.transpose();
+    }
+  }
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
+TEST_P(Situations, TimeoutParksAlongOurTouchLine) {
+  Harness h(GetParam());
+  h.command(Referee_Command_TIMEOUT_BLUE);
+  h.run(8.0);
+  const double line = -(h.field().half_width() - AiParams{}.strategies.formation.parking_margin);
+  for (const sim::RobotState& robot : h.match.simulator().robots()) {
+    if (robot.id.team != TeamColor::kBlue) continue;
+    EXPECT_NEAR(robot.position.y(), line, 0.05) << robot.id.id;
+    EXPECT_LT(robot.position.x(), 0.0) << robot.id.id;
+    EXPECT_LT(robot.velocity.norm(), 0.1) << robot.id.id;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Situations, ::testing::Values(1u, 2u, 3u));

@@ -44,10 +44,9 @@ Played play(Division division, const char* opponent, std::uint64_t seed) {
   match.add_observer(y);
   Played p{match.run(), b.report(), y.report()};
   std::printf("%s vs %s seed %llu: %u-%u, %s; blue %s; yellow %s\n",
-              division == Division::kA ? "A" : "B", opponent,
-              static_cast<unsigned long long>(seed), p.summary.blue_score,
-              p.summary.yellow_score, p.summary.final_stage.c_str(), p.blue.describe().c_str(),
-              p.yellow.describe().c_str());
+              division == Division::kA ? "A" : "B", opponent, static_cast<unsigned long long>(seed),
+              p.summary.blue_score, p.summary.yellow_score, p.summary.final_stage.c_str(),
+              p.blue.describe().c_str(), p.yellow.describe().c_str());
   return p;
 }
 
