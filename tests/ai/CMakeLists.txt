@@ -61,13 +61,22 @@ susano_add_test(NAME ai_evaluation_tests
     evaluation/threat_test.cpp
   LIBS susano_ai)
 target_include_directories(ai_evaluation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The plays (ai/plays): unit tests on hand-made worlds, and passes, shots, receptions and
+# dribbling in lock-step with the simulator under the realistic preset.
+susano_add_test(NAME ai_plays_tests
+  SOURCES
+    allocation_counter.cpp
+    plays/play_harness.cpp
+    plays/plays_lockstep_test.cpp
+    plays/plays_test.cpp
+  LIBS susano_ai susano_sim)
+target_include_directories(ai_plays_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The strategies: lock-step situations and whole matches with the referee (linking the simulator
 # and the scripted opponents).
 susano_add_test(NAME ai_strategy_tests
   SOURCES
     allocation_counter.cpp
     strategies/ai_match.cpp
-    strategies/play_doubles.cpp
     strategies/situations_test.cpp
     strategies/whole_match_test.cpp
   LIBS susano_ai susano_sim susano_scenarios)
