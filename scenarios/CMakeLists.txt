@@ -29,5 +29,5 @@ add_library(susano_scenarios
 )
 find_package(Threads REQUIRED)
 target_link_libraries(susano_scenarios
-  PUBLIC susano_common susano_sim
+  PUBLIC susano_common susano_sim susano_ai
   PRIVATE susano_warnings Threads::Threads)

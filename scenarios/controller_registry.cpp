@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ai/susano_ai.h"
 #include "scenarios/scripted/scripted_controllers.h"
 
 namespace susano::scenarios {
@@ -227,7 +228,13 @@ const ControllerRegistry& default_controllers() {
   static const ControllerRegistry registry = [] {
     ControllerRegistry r;
     add_scripted_controllers(r);
-    // The Susano AI adds itself here (as `ai`) once it exists.
+    ControllerInfo ai;
+    ai.name = "ai";
+    ai.summary =
+        "the Susano team AI: tracker, possession finder, SuperStrategy, tactics, plays, "
+        "navigation";
+    ai.make = [](TeamColor, const ControllerParams&) { return std::make_unique<ai::SusanoAi>(); };
+    r.add(std::move(ai));
     return r;
   }();
   return registry;
