@@ -11,6 +11,8 @@ namespace {
 constexpr double kTrapExitFraction = 0.7;
 /// [m] a ball this close to the placement point needs no turn towards it.
 constexpr double kPlacementNear = 0.05;
+/// [m] a placer waits this much beyond the rules' 0.5 m from the ball (control errors).
+constexpr double kParkMargin = 0.1;
 
 bool same_decision(const HeldKick& held, const KickChoice& c, double tolerance) {
   return held.valid && held.tactic == c.tactic && held.goal.chip == c.goal.chip &&
@@ -91,12 +93,19 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
                             const Vec2& point) {
   RobotSkills& s = context.skills.begin(robot.id, "PlaceBall");
   MotionConstraints c = context.rules_for(robot);
+  // The ball is not in play: the placer fetches it from wherever it lies, defense areas and
+  // the field's boundary included (the referee designates a point in the field).
+  c.avoid_own_defense_area = false;
+  c.avoid_opponent_defense_area = false;
+  c.opponent_defense_area_distance = 0.0;
   const PlayContext pc = context.play_context(robot, c);
   BallTacticResult r;
   r.tactic = "PlaceBall";
   if (s.placed) {
-    // Placed: wait where the play left the robot, facing the ball.
-    r.command = move_facing_ball(pc, s.park);
+    // Placed: wait clear of the ball, facing it, without touching it on the way.
+    MotionConstraints away = c;
+    away.avoid_ball = true;
+    r.command = move_facing_ball(context.play_context(robot, away), s.park);
     return r;
   }
   const Vec2 to_point = point - context.world.ball.position;
@@ -104,8 +113,15 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
       to_point.norm() > kPlacementNear ? angle_of(to_point) : robot.orientation;
   r.command = s.dribble.update(pc, point, orientation);
   if (s.dribble.status() == PlayStatus::kDone) {
+    // Placed: wait 0.5 m from the ball, which the referee asks of every robot unless our free
+    // kick follows (rules 5.2; the AI does not read the referee's next command).
     s.placed = true;
-    s.park = robot.position;
+    const Vec2 away = robot.position - context.world.ball.position;
+    const double n = away.norm();
+    const Vec2 dir = n > kPlacementNear ? Vec2(away / n) : Vec2(-1.0, 0.0);
+    s.park =
+        context.world.ball.position +
+        (context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin) * dir;
   } else if (s.dribble.status() == PlayStatus::kFailed) {
     s.dribble.reset();
   }

@@ -44,7 +44,8 @@ std::string RuleReport::describe() const {
   out << "; halt moving ticks " << halt_moving << ", stop too fast ticks " << stop_too_fast
       << ", stop too close ticks " << stop_too_close << " (closest " << worst_stop_distance
       << " m, fastest " << worst_stop_speed << " m/s); placements " << placements_succeeded << "/"
-      << placements << " (failed " << placements_failed << "); goals " << goals;
+      << placements << " (failed " << placements_failed << "); goals " << goals << "; rejected commands " << command_errors
+      << " (" << first_command_error << ")";
   return out.str();
 }
 
@@ -59,6 +60,9 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
         (team_ == TeamColor::kYellow && c == Referee_Command_BALL_PLACEMENT_YELLOW)) {
       ++report_.placements;
     }
+  }
+  for (const std::string& e : tick.command_errors) {
+    if (report_.command_errors++ == 0) report_.first_command_error = e;
   }
   for (const GameEvent& e : tick.game_events) {
     if (sim::event_team(e) != team_) continue;

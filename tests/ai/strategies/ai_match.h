@@ -28,6 +28,8 @@ struct RuleReport {
   int placements_succeeded = 0;      // PLACEMENT_SUCCEEDED by the team
   int placements_failed = 0;         // PLACEMENT_FAILED by the team
   int goals = 0;                     // goals scored by the team
+  int command_errors = 0;            // commands of any team the simulator rejected
+  std::string first_command_error;
   /// The fouls of the types the issue asks to avoid (STOP and free-kick distances and speed,
   /// defense areas, unique crashes).
   int avoidable_fouls() const;
