@@ -33,6 +33,7 @@ add_library(susano_ai
   roles/hungarian.cpp
   roles/role_assignment.cpp
   roles/time_cost.cpp
+  strategies/ball_in_play.cpp
   strategies/formation.cpp
   strategies/formation_strategy.cpp
   strategies/free_kick_ours_strategy.cpp

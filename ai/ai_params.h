@@ -14,6 +14,7 @@
 #include "ai/plays/trap_play.h"
 #include "ai/possession.h"
 #include "ai/roles/role_assignment.h"
+#include "ai/strategies/ball_in_play.h"
 #include "ai/tracking/tracker_params.h"
 #include "common/robot_specs.h"
 
@@ -65,6 +66,16 @@ struct AttackParams {
   /// [m] the ball this close to another robot's centre counts as touched by it (ends the
   /// double-touch ban on the kicker of a set piece): radius, ball radius, 2 cm.
   double touch_distance = 0.135;
+  /// [m] an opponent's centre this close to the ball contests it: the robot at the ball pokes
+  /// it on from where it stands (DrawBall) rather than walking round the opponent for a shot or
+  /// a pass, which two robots at one ball keep each other from (Susano's choice).
+  double contest_distance = 0.35;
+  /// [m] and [m/s] the poke aims this far ahead, arriving there this fast.
+  double poke_distance = 2.0;
+  double poke_arrival_speed = 1.5;
+  /// [m] robot side to ball kept by the kicker of our set piece until another robot touched the
+  /// ball (rules 8.2 double touch): clear of its momentum after the kick (Susano's choice).
+  double banned_ball_distance = 0.2;
   /// [s] a pass counts as received or lost after this long at most.
   double pass_timeout = 3.0;
   /// [m/s] a ball slower than this has stopped (the seed's V_stop).
@@ -75,6 +86,7 @@ struct AttackParams {
 struct StrategyParams {
   FormationParams formation;
   AttackParams attack;
+  BallInPlayParams ball_in_play;
   /// Defenders (besides the keeper) in RUNNING when the opponent or nobody has the ball, and
   /// when we have it (Division B has 6 robots: keeper, ball, 2 defenders, 2 supporters).
   int defenders_defending = 2;

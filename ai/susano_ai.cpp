@@ -12,6 +12,7 @@ constexpr std::array<PlanOrder, 3> kOrders = {PlanOrder::kKeeper, PlanOrder::kBa
 SusanoAi::SusanoAi(const AiParams& params)
     : params_(params),
       tracker_(params.tracker),
+      ball_in_play_(params.strategies.ball_in_play),
       possession_(params.possession),
       ball_predictor_(params.ball_phase),
       navigator_(params.robot, params.navigation),
@@ -21,7 +22,11 @@ SusanoAi::SusanoAi(const AiParams& params)
       memory_(params.strategies.attack) {}
 
 void SusanoAi::tick(const Observation& observation, TeamCommand& command) {
-  const WorldState& world = tracker_.update(observation);
+  // A copy (its buffers reused: no allocation once warm) whose situation says when a set
+  // piece's ball is in play, which the referee's command does not.
+  world_ = tracker_.update(observation);
+  world_.situation = ball_in_play_.update(world_);
+  const WorldState& world = world_;
   const TeamFrame frame(observation.own_goal_on_positive_x);
   const Possession possession = possession_.update(world);
   ball_predictor_.update(world);

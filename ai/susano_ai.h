@@ -12,6 +12,7 @@
 #include "ai/navigation/navigator.h"
 #include "ai/possession.h"
 #include "ai/roles/role_assignment.h"
+#include "ai/strategies/ball_in_play.h"
 #include "ai/strategies/game_memory.h"
 #include "ai/strategies/super_strategy.h"
 #include "ai/strategies/team_plan.h"
@@ -31,8 +32,9 @@ class SusanoAi : public Controller {
   void tick(const Observation& observation, TeamCommand& command) override;
 
   const AiParams& params() const { return params_; }
-  /// The world of the last tick (tests).
-  const WorldState& world() const { return tracker_.world(); }
+  /// The world of the last tick as the strategies saw it (tests): the tracker's, with the
+  /// situation RUNNING once a set piece's ball has moved.
+  const WorldState& world() const { return world_; }
   /// The last tick's decision (team frame; tests).
   const TeamPlan& plan() const { return plan_; }
   const PossessionFinder& possession() const { return possession_; }
@@ -44,6 +46,8 @@ class SusanoAi : public Controller {
 
   AiParams params_;
   Tracker tracker_;
+  WorldState world_;  // the tracker's world with the situation of ball_in_play_
+  BallInPlay ball_in_play_;
   PossessionFinder possession_;
   BallPredictor ball_predictor_;
   Navigator navigator_;

@@ -107,6 +107,11 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
     if (context.is_keeper(robot) || plan.find(robot.id) != nullptr) continue;
     MotionConstraints c = context.rules_for(robot);
     if (keep_off) c.keep_off = keep_off;
+    if (context.memory.banned(robot.id)) {
+      // The kicker of our set piece must not touch the ball again (rules 8.2).
+      c.ball_distance = std::max(c.ball_distance.value_or(0.0),
+                                 context.params.strategies.attack.banned_ball_distance);
+    }
     const PlayContext pc = context.play_context(robot, c);
     const int role = table.role_of(static_cast<int>(i));
     const Vec2 target = role >= 0 ? table.target(role) : robot.position;

@@ -32,7 +32,8 @@ BallTacticResult kick_ball(StrategyContext& context, const TrackedRobot& robot,
   RobotSkills& s = context.skills.of(robot.id);
   KickChoice choice = fresh;
   const bool holding =
-      s.held.valid && (s.tactic == "MovePosShoot" || s.tactic == "SendPass") &&
+      s.held.valid &&
+      (s.tactic == "MovePosShoot" || s.tactic == "SendPass" || s.tactic == "DrawBall") &&
       (now - s.held.since < ap.decision_hold || same_decision(s.held, fresh, ap.aim_tolerance));
   if (holding) {
     choice.goal = s.held.goal;

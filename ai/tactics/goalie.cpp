@@ -23,7 +23,13 @@ Vec2 clear_target(const FieldGeometry& field, const Vec2& ball) {
 GoalieDecision goalie(StrategyContext& context, const TrackedRobot& keeper, bool may_clear) {
   const WorldState& world = context.world;
   const GoalieParams& gp = context.params.goalie;
-  const MotionConstraints constraints = context.rules_for(keeper);
+  MotionConstraints constraints = context.rules_for(keeper);
+  const bool banned = context.memory.banned(keeper.id);
+  if (banned) {
+    // It cleared our free kick: no second touch before another robot's (rules 8.2).
+    constraints.ball_distance = context.params.strategies.attack.banned_ball_distance;
+    may_clear = false;
+  }
   const PlayContext pc = context.play_context(keeper, constraints);
   GoalieDecision d;
 

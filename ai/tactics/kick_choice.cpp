@@ -18,6 +18,20 @@ KickChoice choose_kick(const StrategyContext& context, const TrackedRobot& kicke
     }
   }
   KickChoice c;
+  // An opponent at the ball: no time to walk round it for a shot or a pass; poke the ball on
+  // from where the kicker stands, away from our goal (the seed's DrawBall).
+  const Vec2& ball = world.ball.position;
+  for (const TrackedRobot& o : world.theirs) {
+    if ((o.position - ball).norm() > ap.contest_distance) continue;
+    Vec2 dir = ball - kicker.position;
+    if (dir.norm() < 1e-6) dir = Vec2(1.0, 0.0);
+    dir.normalize();
+    if (dir.x() < 0.0) dir = Vec2(0.0, dir.y() >= 0.0 ? 1.0 : -1.0);  // never towards our goal
+    c.tactic = "DrawBall";
+    c.goal.aim = ball + ap.poke_distance * dir;
+    c.goal.arrival_speed = ap.poke_arrival_speed;
+    return c;
+  }
   const bool shot_good = shot.open && shot.rating >= ap.min_shot_rating;
   const bool pass_better = best != nullptr && best->rating > ap.pass_over_shot * shot.rating;
   if (best != nullptr && (!shot_good || pass_better)) {

@@ -16,15 +16,16 @@ namespace susano::ai {
 /// A decision for the kick.
 struct KickChoice {
   KickGoal goal;
-  std::string_view tactic = "MovePosShoot";  // or "SendPass"
+  std::string_view tactic = "MovePosShoot";  // or "SendPass", "DrawBall"
   bool pass = false;
   std::uint32_t receiver = 0;  // valid for a pass
   double rating = 0.0;         // of the chosen shot or pass
 };
 
-/// A shot when it rates at least min_shot_rating and no pass rates pass_over_shot times more;
-/// else the best pass of `passes` (best first) rated at least min_pass_rating; else the shot
-/// anyway (at the goal's centre when nothing is open).
+/// With an opponent at the ball (contest_distance), a poke on from where the kicker stands
+/// (DrawBall). Else a shot when it rates at least min_shot_rating and no pass rates pass_over_shot
+/// times more; else the best pass of `passes` (best first) rated at least min_pass_rating; else the
+/// shot anyway (at the goal's centre when nothing is open).
 KickChoice choose_kick(const StrategyContext& context, const TrackedRobot& kicker,
                        std::span<const PassRating> passes);
 

@@ -1,0 +1,39 @@
+// When a set piece has been taken: the referee's command stays (DIRECT_FREE, NORMAL_START after a
+// kickoff or penalty) until the next stoppage, and the ball is in play once it has moved 0.05 m
+// (rules 5.4). Every team judges that itself; this turns the situation into RUNNING then.
+#pragma once
+
+#include "ai/world_state.h"
+#include "common/geometry.h"
+#include "common/referee_situation.h"
+
+namespace susano::ai {
+
+/// How far the ball must move before the AI takes it to be in play.
+struct BallInPlayParams {
+  /// [m] after our kick: the rules' 0.05 m less a little, so that the kicker is banned from a
+  /// second touch (rules 8.2) no later than the referee counts the first.
+  double ours = 0.045;
+  /// [m] after theirs: the rules' 0.05 m plus the tracker's noise and 0.03 m, so that our
+  /// robots never close in on a ball that is not yet in play.
+  double theirs = 0.09;
+};
+
+/// Follows the situation and the ball tick by tick.
+class BallInPlay {
+ public:
+  explicit BallInPlay(BallInPlayParams params = {}) : params_(params) {}
+  /// The situation for the strategies this tick: `world.situation`, or RUNNING once the ball
+  /// moved from where it lay when the set piece started.
+  GameSituation update(const WorldState& world);
+  void reset() { active_ = false; }
+
+ private:
+  BallInPlayParams params_;
+  GameSituation situation_ = GameSituation::kHalt;
+  bool active_ = false;   // a set piece is being watched
+  bool in_play_ = false;  // its ball moved
+  Vec2 start_ = Vec2::Zero();
+};
+
+}  // namespace susano::ai
