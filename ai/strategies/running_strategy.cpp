@@ -2,7 +2,6 @@
 
 #include <limits>
 
-#include "ai/interception.h"
 #include "ai/roles/time_cost.h"
 #include "ai/strategies/formation.h"
 #include "ai/tactics/ball_tactics.h"
@@ -25,15 +24,29 @@ bool ball_playable(const StrategyContext& context) {
          !world.field.in_defense_area(1, world.ball.position, m);
 }
 
-/// [s] how soon `robot` gets the ball: at rest, its time to it; moving, to where it meets it.
+/// [s] steps and horizon of the coarse search of where a robot meets a moving ball, for the
+/// ball role's cost only (the trap play searches finely for the robot that got the role).
+constexpr double kMeetStep = 0.1;
+constexpr int kMeetSteps = 30;
+
+/// [s] how soon `robot` gets the ball: at rest, its time to it; moving, the first of the ball's
+/// predicted places (every kMeetStep) that the robot reaches before the ball, by the closed-form
+/// time cost (a few tens of nanoseconds each: the role is costed for every robot every tick).
 double ball_cost(const StrategyContext& context, const TrackedRobot& robot) {
   const RobotLimits& limits = context.params.robot.limits;
+  const Vec2& ball = context.world.ball.position;
   if (context.world.ball.velocity.norm() < kResting) {
-    return time_cost(robot.position, robot.velocity, context.world.ball.position, limits);
+    return time_cost(robot.position, robot.velocity, ball, limits);
   }
-  const Interception i = find_interception(context.ball, robot.position, robot.velocity, limits,
-                                           context.params.trap.interception);
-  return std::max(i.robot_time, i.kind == InterceptionKind::kBeforeBall ? 0.0 : i.ball_time);
+  const double stop = context.ball.stop_time();
+  for (int k = 1; k <= kMeetSteps; ++k) {
+    const double t = k * kMeetStep;
+    const Vec2 p = context.ball.at(std::min(t, stop)).position;
+    const double robot_time = time_cost(robot.position, robot.velocity, p, limits);
+    if (robot_time <= t || t >= stop) return std::max(robot_time, t);
+  }
+  return time_cost(robot.position, robot.velocity, context.ball.at(kMeetSteps * kMeetStep).position,
+                   limits);
 }
 
 }  // namespace
@@ -93,8 +106,12 @@ void RunningStrategy::plan(StrategyContext& context, TeamPlan& plan) {
       plan.pass_line = {{world.ball.position, pass.point}};
       if (r.held) context.memory.end_pass();
     } else {
-      const std::span<const PassRating> passes =
-          context.passes.update(world, context.ball_model, taker.id);
+      // Passes only for a ball the taker can kick now (a moving one is trapped first).
+      std::span<const PassRating> passes;
+      if (!world.ball.flying &&
+          world.ball.velocity.norm() <= context.params.kick.max_ball_speed_to_kick) {
+        passes = context.passes.update(world, context.ball_model, taker.id);
+      }
       const BallTacticResult r = take_ball(context, taker, context.rules_for(taker), passes);
       plan.add(taker.id, r.tactic, r.command, PlanOrder::kBall);
       if (r.choice && r.choice->pass) {
