@@ -1,6 +1,7 @@
 # susano_ai: the Susano team AI (MCT Susano Logics 2019 design). Sees only observations (common),
 # never the simulator.
 add_library(susano_ai
+  ai_config.cpp
   ball_prediction.cpp
   bang_bang.cpp
   evaluation/goalie_position.cpp

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ai/ai_config.h"
+#include "ai/susano_ai.h"
 #include "cli/command.h"
 #include "cli/match_rendering.h"
 #include "cli/parse_util.h"
@@ -40,6 +42,8 @@ struct MatchOptions {
   std::vector<std::string> realism_overrides;  // NAME=VALUE
   std::vector<std::string> blue_settings;      // NAME=VALUE for the blue controller
   std::vector<std::string> yellow_settings;    // NAME=VALUE for the yellow controller
+  std::string blue_config;                     // AI parameter file for the blue `ai`
+  std::string yellow_config;                   // AI parameter file for the yellow `ai`
   bool json = false;
   bool list_controllers = false;
 };
@@ -67,6 +71,17 @@ std::unique_ptr<Controller> make_team(const std::string& name,
   } catch (const std::invalid_argument& e) {
     throw CLI::ValidationError(flag, e.what());
   }
+}
+
+/// The Susano AI with the parameters of the file at `path` (`flag` names the option in errors).
+/// Throws CLI::ValidationError when the controller is not `ai`, ai::AiConfigError when the file
+/// is wrong.
+std::unique_ptr<Controller> make_ai(const std::string& name, const std::string& path,
+                                    const std::string& flag) {
+  if (name != "ai") {
+    throw CLI::ValidationError(flag, "a config file is for the controller ai, not '" + name + "'");
+  }
+  return std::make_unique<ai::SusanoAi>(ai::load_ai_config(path));
 }
 
 std::string format_default(const scenarios::ParamValue& value) {
@@ -193,8 +208,18 @@ int run_match(const MatchOptions& o) {
   }
   config.referee.knockout = o.knockout;
 
-  auto blue = make_team(o.blue, o.blue_settings, TeamColor::kBlue, "--blue-set");
-  auto yellow = make_team(o.yellow, o.yellow_settings, TeamColor::kYellow, "--yellow-set");
+  std::unique_ptr<Controller> blue, yellow;
+  try {
+    blue = o.blue_config.empty()
+               ? make_team(o.blue, o.blue_settings, TeamColor::kBlue, "--blue-set")
+               : make_ai(o.blue, o.blue_config, "--blue-config");
+    yellow = o.yellow_config.empty()
+                 ? make_team(o.yellow, o.yellow_settings, TeamColor::kYellow, "--yellow-set")
+                 : make_ai(o.yellow, o.yellow_config, "--yellow-config");
+  } catch (const ai::AiConfigError& e) {
+    std::cerr << "susano match: " << e.what() << "\n";
+    return kExitUsage;
+  }
   std::optional<sim::Match> built;
   try {
     built.emplace(config, *blue, *yellow);
@@ -295,6 +320,11 @@ void add_match_command(CLI::App& app, int& exit_code) {
                   "--list-controllers --json)");
   sub->add_option("--yellow-set", o->yellow_settings,
                   "Set a parameter of the yellow controller, NAME=VALUE (repeatable)");
+  sub->add_option("--blue-config", o->blue_config,
+                  "Parameters of the blue ai from a protobuf text file (common/proto/"
+                  "ai_config.proto; example: configs/ai_default.txt)");
+  sub->add_option("--yellow-config", o->yellow_config,
+                  "Parameters of the yellow ai from a protobuf text file");
   sub->add_flag("--list-controllers", o->list_controllers,
                 "List the controllers --blue and --yellow accept, one line each (with --json: "
                 "their parameters too), and exit");

@@ -28,8 +28,10 @@ set(SUSANO_PROTO_FILES
   grSim_Commands.proto
   grSim_Replacement.proto
   grSim_Robotstatus.proto
-  # Susano's own files: scenarios (documented in scenarios/README.md)
+  # Susano's own files: scenarios (documented in scenarios/README.md), the AI's parameters
+  # (docs/ai.md)
   scenario.proto
+  ai_config.proto
 )
 
 add_library(susano_proto ${SUSANO_PROTO_FILES})

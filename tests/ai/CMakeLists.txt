@@ -1,5 +1,5 @@
 # Tests of ai/.
-susano_add_test(NAME ai_tests SOURCES team_frame_test.cpp LIBS susano_ai)
+susano_add_test(NAME ai_tests SOURCES ai_config_test.cpp team_frame_test.cpp LIBS susano_ai)
 # Possession, prediction, marking and interception (TDP eq. (1)-(13), the ball model).
 susano_add_test(NAME ai_prediction_tests
   SOURCES
