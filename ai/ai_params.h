@@ -76,6 +76,11 @@ struct AttackParams {
   /// [m] robot side to ball kept by the kicker of our set piece until another robot touched the
   /// ball (rules 8.2 double touch): clear of its momentum after the kick (Susano's choice).
   double banned_ball_distance = 0.2;
+  /// [m] and [s] a kick or a placement that has not moved the ball this far for this long has
+  /// stalled (the play lost track of it) and starts over (Susano's choice: a kick is lined up
+  /// in about a second).
+  double stall_distance = 0.05;
+  double stall_time = 3.0;
   /// [s] a pass counts as received or lost after this long at most.
   double pass_timeout = 3.0;
   /// [m/s] a ball slower than this has stopped (the seed's V_stop).

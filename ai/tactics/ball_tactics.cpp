@@ -47,6 +47,9 @@ BallTacticResult kick_ball(StrategyContext& context, const TrackedRobot& robot,
     skills.held = HeldKick{true, choice.goal, choice.tactic, choice.receiver, choice.pass, now};
   }
   const PlayContext pc = context.play_context(robot, constraints);
+  if (skills.stalled(context.world.ball.position, now, ap.stall_distance, ap.stall_time)) {
+    skills.kick.reset();  // lining up has got nowhere: start the approach over
+  }
   BallTacticResult r;
   r.command = skills.kick.update(pc, choice.goal);
   r.tactic = choice.tactic;
@@ -99,6 +102,7 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
   c.avoid_own_defense_area = false;
   c.avoid_opponent_defense_area = false;
   c.opponent_defense_area_distance = 0.0;
+  c.max_speed.reset();  // the dribble play keeps its own, lower, limits with the ball
   const PlayContext pc = context.play_context(robot, c);
   BallTacticResult r;
   r.tactic = "PlaceBall";
@@ -112,6 +116,13 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
   const Vec2 to_point = point - context.world.ball.position;
   const double orientation =
       to_point.norm() > kPlacementNear ? angle_of(to_point) : robot.orientation;
+  const AttackParams& ap = context.params.strategies.attack;
+  if (s.stalled(context.world.ball.position, context.world.time, ap.stall_distance,
+                ap.stall_time)) {
+    // The play has not moved the ball for a while (it lost it and waits for it on the front):
+    // start over from grabbing it.
+    s.dribble.reset();
+  }
   r.command = s.dribble.update(pc, point, orientation);
   if (s.dribble.status() == PlayStatus::kDone) {
     // Placed: wait 0.5 m from the ball, which the referee asks of every robot unless our free

@@ -14,6 +14,7 @@ RobotSkills& SkillBank::begin(std::uint32_t id, std::string_view tactic) {
     s.dribble.reset();
     s.held = HeldKick{};
     s.placed = false;
+    s.watch_since = -1.0;
     s.tactic = tactic;
   }
   return s;

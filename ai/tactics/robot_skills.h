@@ -34,6 +34,22 @@ struct RobotSkills {
   std::string_view tactic;   // the tactic of the last tick it was given one
   bool placed = false;       // PlaceBall: the dribble play reported the ball placed
   Vec2 park = Vec2::Zero();  // [m] PlaceBall: where it waits once placed
+  /// Stall watch: where the ball was when it last moved, and when [s]; a play that has not
+  /// moved the ball for a while starts over (stalled()).
+  Vec2 watch_ball = Vec2::Zero();
+  double watch_since = -1.0;
+  /// True when the ball at `ball` [m] has stayed within `distance` [m] for `seconds` [s] by
+  /// `now` [s]; restarts the watch then (and whenever the ball moves).
+  bool stalled(const Vec2& ball, double now, double distance, double seconds) {
+    if (watch_since < 0.0 || (ball - watch_ball).norm() > distance) {
+      watch_ball = ball;
+      watch_since = now;
+      return false;
+    }
+    if (now - watch_since < seconds) return false;
+    watch_since = now;
+    return true;
+  }
 };
 
 /// The skills of every robot id of ours.

@@ -44,8 +44,8 @@ std::string RuleReport::describe() const {
   out << "; halt moving ticks " << halt_moving << ", stop too fast ticks " << stop_too_fast
       << ", stop too close ticks " << stop_too_close << " (closest " << worst_stop_distance
       << " m, fastest " << worst_stop_speed << " m/s); placements " << placements_succeeded << "/"
-      << placements << " (failed " << placements_failed << "); goals " << goals << "; rejected commands " << command_errors
-      << " (" << first_command_error << ")";
+      << placements << " (failed " << placements_failed << "); goals " << goals
+      << "; rejected commands " << command_errors << " (" << first_command_error << ")";
   return out.str();
 }
 
