@@ -75,7 +75,9 @@ target_link_libraries(susano_ai
 if(SUSANO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(ai_benchmark
+    bench/ai_tick_benchmark.cpp
     bench/evaluation_benchmark.cpp
+    bench/made_up_match.cpp
     bench/navigation_benchmark.cpp
     bench/tracker_benchmark.cpp)
   target_link_libraries(ai_benchmark PRIVATE susano_ai benchmark::benchmark susano_warnings)

@@ -74,8 +74,8 @@ BENCHMARK(BM_ShotFromTheBall)->Unit(benchmark::kMicrosecond);
 void BM_RateOnePass(benchmark::State& state) {
   const WorldState w = scene();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(rate_pass(w, model(), w.ball.position, w.ours[7].position,
-                                       &w.ours[7], PassKind::kStraight));
+    benchmark::DoNotOptimize(rate_pass(w, model(), w.ball.position, w.ours[7].position, &w.ours[7],
+                                       PassKind::kStraight));
   }
 }
 BENCHMARK(BM_RateOnePass)->Unit(benchmark::kMicrosecond);

@@ -45,7 +45,8 @@ std::string RuleReport::describe() const {
       << ", stop too close ticks " << stop_too_close << " (closest " << worst_stop_distance
       << " m, fastest " << worst_stop_speed << " m/s); placements " << placements_succeeded << "/"
       << placements << " (failed " << placements_failed << "); goals " << goals
-      << "; rejected commands " << command_errors << " (" << first_command_error << ")";
+      << "; rejected commands " << command_errors << " (" << first_command_error
+      << "); unannotated ticks " << unannotated << "/" << ticks;
   return out.str();
 }
 
@@ -60,6 +61,17 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
         (team_ == TeamColor::kYellow && c == Referee_Command_BALL_PLACEMENT_YELLOW)) {
       ++report_.placements;
     }
+  }
+  ++report_.ticks;
+  const Annotations& a = tick.command(team_).annotations;
+  int on_field = 0;
+  for (const sim::RobotState& r : tick.simulator.robots()) on_field += r.id.team == team_;
+  bool tactics = true;
+  for (const RobotAnnotation& r : a.robots)
+    tactics = tactics && !r.tactic.empty() && !r.play.empty();
+  if (a.strategy.empty() || a.possession.empty() || !tactics ||
+      static_cast<int>(a.robots.size()) < on_field) {
+    ++report_.unannotated;
   }
   for (const std::string& e : tick.command_errors) {
     if (report_.command_errors++ == 0) report_.first_command_error = e;

@@ -29,6 +29,8 @@ struct RuleReport {
   int placements_failed = 0;         // PLACEMENT_FAILED by the team
   int goals = 0;                     // goals scored by the team
   int command_errors = 0;            // commands of any team the simulator rejected
+  int ticks = 0;                     // ticks watched
+  int unannotated = 0;  // ticks without a strategy, a possession or a tactic for every robot
   std::string first_command_error;
   /// The fouls of the types the issue asks to avoid (STOP and free-kick distances and speed,
   /// defense areas, unique crashes).
