@@ -69,10 +69,9 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
   bool tactics = true;
   for (const RobotAnnotation& r : a.robots)
     tactics = tactics && !r.tactic.empty() && !r.play.empty();
-  if (a.strategy.empty() || a.possession.empty() || !tactics ||
-      static_cast<int>(a.robots.size()) < on_field) {
-    ++report_.unannotated;
-  }
+  if (a.strategy.empty() || a.possession.empty() || !tactics) ++report_.unannotated;
+  // A robot the tracker has not seen yet (the first ticks, one back from a card) has no plan.
+  if (static_cast<int>(a.robots.size()) < on_field) ++report_.robots_unannotated;
   for (const std::string& e : tick.command_errors) {
     if (report_.command_errors++ == 0) report_.first_command_error = e;
   }

@@ -30,7 +30,8 @@ struct RuleReport {
   int goals = 0;                     // goals scored by the team
   int command_errors = 0;            // commands of any team the simulator rejected
   int ticks = 0;                     // ticks watched
-  int unannotated = 0;  // ticks without a strategy, a possession or a tactic for every robot
+  int unannotated = 0;         // ticks without a strategy, a possession or a robot's tactic/play
+  int robots_unannotated = 0;  // ticks with fewer robot annotations than robots on the field
   std::string first_command_error;
   /// The fouls of the types the issue asks to avoid (STOP and free-kick distances and speed,
   /// defense areas, unique crashes).
