@@ -12,7 +12,7 @@ namespace {
 
 TEST(ControllerRegistry, TheDefaultRegistryHasEveryScriptedOpponent) {
   const ControllerRegistry& r = default_controllers();
-  EXPECT_EQ(r.names(), "chaser, idle, marker, passer, runner, shooter, wall");
+  EXPECT_EQ(r.names(), "ai, chaser, idle, marker, passer, runner, shooter, wall");
   for (const ControllerInfo& info : r.controllers()) {
     EXPECT_FALSE(info.summary.empty()) << info.name;
     auto c = r.make(info.name, TeamColor::kYellow);

@@ -145,14 +145,16 @@ TEST(MatchCommand, ListControllersNamesThemAllOneLineEach) {
   const ProcessResult r = run_susano({"match", "--list-controllers"});
   EXPECT_EQ(r.exit_code, 0) << r.describe();
   const auto lines = split_lines(r.out);
-  ASSERT_EQ(lines.size(), 7u) << r.out;
-  for (const char* name : {"chaser", "idle", "marker", "passer", "runner", "shooter", "wall"}) {
+  ASSERT_EQ(lines.size(), 8u) << r.out;
+  for (const char* name :
+       {"ai", "chaser", "idle", "marker", "passer", "runner", "shooter", "wall"}) {
     EXPECT_NE(r.out.find(std::string(name) + " "), std::string::npos) << name;
   }
   const ProcessResult j = run_susano({"match", "--list-controllers", "--json"});
   const auto parsed = nlohmann::json::parse(j.out);
-  ASSERT_EQ(parsed.size(), 7u);
-  EXPECT_FALSE(parsed[0]["params"].empty());
+  ASSERT_EQ(parsed.size(), 8u);
+  // ai (first by name) takes its parameters from a file (--blue-config); chaser has some.
+  EXPECT_FALSE(parsed[1]["params"].empty());
 }
 
 TEST(MatchCommand, ControllerParametersFromTheCommandLine) {

@@ -112,7 +112,7 @@ TEST(ScenarioFile, NegativeTimes) {
 
 TEST(ScenarioFile, UnknownControllerAndParameters) {
   std::string e = error_of("name: \"x\"\ntime_limit: 5\nblue { controller { name: \"wal\" } }\n");
-  EXPECT_NE(e.find(":3:21: error: unknown controller 'wal' (expected one of: chaser, idle"),
+  EXPECT_NE(e.find(":3:21: error: unknown controller 'wal' (expected one of: ai, chaser, idle"),
             std::string::npos)
       << e;
   e = error_of(
@@ -134,11 +134,11 @@ TEST(ScenarioFile, UnknownControllerAndParameters) {
 TEST(ScenarioFile, AnExpectedToFailScenarioMayNameAControllerThisBuildLacks) {
   const Scenario s = parse(
       "name: \"x\"\ntime_limit: 5\nexpected_to_fail: \"needs the AI\"\nblue { controller { "
-      "name: \"ai\" } }\nexpect { eventually { goal {} } }\n");
+      "name: \"ai2\" } }\nexpect { eventually { goal {} } }\n");
   EXPECT_TRUE(s.expected_to_fail());
-  EXPECT_EQ(s.blue.missing_controller, "ai");
+  EXPECT_EQ(s.blue.missing_controller, "ai2");
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("test.scenario:4:21: warning: unknown controller 'ai'"),
+  EXPECT_NE(s.warnings[0].find("test.scenario:4:21: warning: unknown controller 'ai2'"),
             std::string::npos)
       << s.warnings[0];
 }

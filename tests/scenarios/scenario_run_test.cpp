@@ -107,10 +107,10 @@ TEST(ScenarioRun, LogicAndEver) {
 TEST(ScenarioRun, AnExpectedToFailScenarioWithAMissingControllerFailsWithoutRunning) {
   const RunResult r = run(
       "name: \"x\"\ntime_limit: 5\nexpected_to_fail: \"needs the AI\"\nblue { controller { name: "
-      "\"ai\" } }\nexpect { eventually { goal {} } }\n");
+      "\"ai2\" } }\nexpect { eventually { goal {} } }\n");
   EXPECT_EQ(r.verdict, Verdict::kFail);
   EXPECT_TRUE(r.expected_to_fail);
-  EXPECT_NE(r.reason().find("controller 'ai' is not available"), std::string::npos);
+  EXPECT_NE(r.reason().find("controller 'ai2' is not available"), std::string::npos);
   EXPECT_EQ(r.sim_time, 0.0);
 }
 
