@@ -10,6 +10,7 @@
 
 #include "ai/susano_ai.h"
 #include "ai_match.h"
+#include "allocation_counter.h"
 #include "scenarios/scripted/controller_registry.h"
 #include "sim/match.h"
 
@@ -89,6 +90,39 @@ TEST(WholeMatch, AiAgainstChaserDivisionA) {
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
   expect_legal(p.blue, 5);
   expect_places(p.blue);
+}
+
+/// The AI, counting the heap allocations of its ticks after the first `warm_up` ticks.
+class CountingAi : public Controller {
+ public:
+  explicit CountingAi(int warm_up) : warm_up_(warm_up) {}
+  std::string name() const override { return "ai"; }
+  void tick(const Observation& observation, TeamCommand& command) override {
+    const test::AllocationCounter counter;
+    ai_.tick(observation, command);
+    if (++ticks_ > warm_up_) allocations_ += counter.allocations();
+  }
+  std::size_t allocations() const { return allocations_; }
+  int ticks() const { return ticks_; }
+
+ private:
+  SusanoAi ai_;
+  int warm_up_;
+  int ticks_ = 0;
+  std::size_t allocations_ = 0;
+};
+
+TEST(WholeMatch, TheAiTickAllocatesRarelyOnceWarm) {
+  // Measured: 0 allocations in the 4,000 ticks after a minute's warm-up (seed 4). Not asserted
+  // to be zero: a new kind of situation (a strategy's first tick) may still allocate once.
+  constexpr int kWarmUp = 4000;  // one minute at 66.7 Hz
+  CountingAi blue(kWarmUp);
+  SusanoAi yellow;
+  sim::Match match(ai_match_config(Division::kB, 120.0, 4), blue, yellow);
+  match.run();
+  ASSERT_GT(blue.ticks(), kWarmUp);
+  std::printf("AI allocations in %d warm ticks: %zu\n", blue.ticks() - kWarmUp, blue.allocations());
+  EXPECT_LE(blue.allocations(), static_cast<std::size_t>(blue.ticks() - kWarmUp) / 100);
 }
 
 TEST(WholeMatch, TheSameSeedPlaysTheSameAiMatch) {
