@@ -1,6 +1,7 @@
 # susano_ai: the Susano team AI (MCT Susano Logics 2019 design). Sees only observations (common),
 # never the simulator.
 add_library(susano_ai
+  ai_config.cpp
   ball_prediction.cpp
   bang_bang.cpp
   evaluation/goalie_position.cpp
@@ -33,6 +34,26 @@ add_library(susano_ai
   roles/hungarian.cpp
   roles/role_assignment.cpp
   roles/time_cost.cpp
+  strategies/ball_in_play.cpp
+  strategies/formation.cpp
+  strategies/formation_strategy.cpp
+  strategies/free_kick_ours_strategy.cpp
+  strategies/game_memory.cpp
+  strategies/halt_strategy.cpp
+  strategies/kickoff_ours_strategy.cpp
+  strategies/penalty_ours_strategy.cpp
+  strategies/penalty_theirs_strategy.cpp
+  strategies/placement_ours_strategy.cpp
+  strategies/role_table.cpp
+  strategies/running_strategy.cpp
+  strategies/set_piece_kicker.cpp
+  strategies/super_strategy.cpp
+  strategies/timeout_strategy.cpp
+  susano_ai.cpp
+  tactics/ball_tactics.cpp
+  tactics/goalie.cpp
+  tactics/kick_choice.cpp
+  tactics/robot_skills.cpp
   team_frame.cpp
   tracking/acceleration_estimator.cpp
   tracking/ball_filter.cpp
@@ -54,7 +75,9 @@ target_link_libraries(susano_ai
 if(SUSANO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(ai_benchmark
+    bench/ai_tick_benchmark.cpp
     bench/evaluation_benchmark.cpp
+    bench/made_up_match.cpp
     bench/navigation_benchmark.cpp
     bench/tracker_benchmark.cpp)
   target_link_libraries(ai_benchmark PRIVATE susano_ai benchmark::benchmark susano_warnings)

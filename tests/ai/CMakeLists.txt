@@ -1,5 +1,5 @@
 # Tests of ai/.
-susano_add_test(NAME ai_tests SOURCES team_frame_test.cpp LIBS susano_ai)
+susano_add_test(NAME ai_tests SOURCES ai_config_test.cpp team_frame_test.cpp LIBS susano_ai)
 # Possession, prediction, marking and interception (TDP eq. (1)-(13), the ball model).
 susano_add_test(NAME ai_prediction_tests
   SOURCES
@@ -72,3 +72,14 @@ susano_add_test(NAME ai_plays_tests
     plays/plays_test.cpp
   LIBS susano_ai susano_sim)
 target_include_directories(ai_plays_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The strategies: lock-step situations and whole matches with the referee (linking the simulator
+# and the scripted opponents).
+susano_add_test(NAME ai_strategy_tests
+  SOURCES
+    allocation_counter.cpp
+    strategies/ai_match.cpp
+    strategies/situations_test.cpp
+    strategies/super_strategy_test.cpp
+    strategies/whole_match_test.cpp
+  LIBS susano_ai susano_sim susano_scenarios)
+target_include_directories(ai_strategy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

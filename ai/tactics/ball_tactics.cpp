@@ -1,0 +1,143 @@
+#include "ai/tactics/ball_tactics.h"
+
+#include "ai/plays/move_play.h"
+
+namespace susano::ai {
+
+namespace {
+
+/// A ball that trapping started on must slow below this fraction of the kick play's limit
+/// before the kick starts, so that a speed near the limit does not toggle the two every tick.
+constexpr double kTrapExitFraction = 0.7;
+/// [m] a ball this close to the placement point needs no turn towards it.
+constexpr double kPlacementNear = 0.05;
+/// [m] a placer waits this much beyond the rules' 0.5 m from the ball (control errors).
+constexpr double kParkMargin = 0.1;
+
+bool same_decision(const HeldKick& held, const KickChoice& c, double tolerance) {
+  return held.valid && held.tactic == c.tactic && held.goal.chip == c.goal.chip &&
+         (held.goal.aim - c.goal.aim).norm() < tolerance &&
+         (!c.pass || (held.has_receiver && held.receiver == c.receiver));
+}
+
+}  // namespace
+
+BallTacticResult kick_ball(StrategyContext& context, const TrackedRobot& robot,
+                           const MotionConstraints& constraints,
+                           std::span<const PassRating> passes) {
+  const AttackParams& ap = context.params.strategies.attack;
+  const double now = context.world.time;
+  const KickChoice fresh = choose_kick(context, robot, passes);
+  // The tactic name is the held one while it holds, so that the plays keep their state.
+  RobotSkills& s = context.skills.of(robot.id);
+  KickChoice choice = fresh;
+  const bool holding =
+      s.held.valid &&
+      (s.tactic == "MovePosShoot" || s.tactic == "SendPass" || s.tactic == "DrawBall") &&
+      (now - s.held.since < ap.decision_hold || same_decision(s.held, fresh, ap.aim_tolerance));
+  if (holding) {
+    choice.goal = s.held.goal;
+    choice.tactic = s.held.tactic;
+    choice.pass = s.held.has_receiver;
+    choice.receiver = s.held.receiver;
+  }
+  RobotSkills& skills = context.skills.begin(robot.id, choice.tactic);
+  if (!holding || !skills.held.valid) {
+    if (skills.held.valid) skills.kick.reset();
+    skills.held = HeldKick{true, choice.goal, choice.tactic, choice.receiver, choice.pass, now};
+  }
+  const PlayContext pc = context.play_context(robot, constraints);
+  if (skills.stalled(context.world.ball.position, now, ap.stall_distance, ap.stall_time)) {
+    skills.kick.reset();  // lining up has got nowhere: start the approach over
+  }
+  BallTacticResult r;
+  r.command = skills.kick.update(pc, choice.goal);
+  r.tactic = choice.tactic;
+  r.kicked = skills.kick.status() == PlayStatus::kDone;
+  if (skills.kick.status() == PlayStatus::kFailed) {
+    skills.kick.reset();
+    skills.held.valid = false;
+  }
+  r.choice = choice;
+  return r;
+}
+
+BallTacticResult take_ball(StrategyContext& context, const TrackedRobot& robot,
+                           const MotionConstraints& constraints,
+                           std::span<const PassRating> passes) {
+  const TrackedBall& ball = context.world.ball;
+  const double limit = context.params.kick.max_ball_speed_to_kick;
+  const bool trapping = context.skills.of(robot.id).tactic == "PickBall";
+  const double speed = ball.velocity.norm();
+  const bool moving = ball.flying || speed > (trapping ? kTrapExitFraction * limit : limit);
+  if (!moving) return kick_ball(context, robot, constraints, passes);
+  RobotSkills& s = context.skills.begin(robot.id, "PickBall");
+  const PlayContext pc = context.play_context(robot, constraints);
+  BallTacticResult r;
+  r.command = s.trap.update(pc, std::nullopt);
+  r.tactic = "PickBall";
+  r.held = s.trap.status() == PlayStatus::kDone;
+  if (s.trap.status() == PlayStatus::kFailed) s.trap.reset();
+  return r;
+}
+
+BallTacticResult receive_ball(StrategyContext& context, const TrackedRobot& robot,
+                              const Vec2& point) {
+  RobotSkills& s = context.skills.begin(robot.id, "ReceiveBall");
+  const PlayContext pc = context.play_context(robot, context.rules_for(robot));
+  BallTacticResult r;
+  r.command = s.trap.update(pc, point);
+  r.tactic = "ReceiveBall";
+  r.held = s.trap.status() == PlayStatus::kDone;
+  if (s.trap.status() == PlayStatus::kFailed) s.trap.reset();
+  return r;
+}
+
+BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
+                            const Vec2& point) {
+  RobotSkills& s = context.skills.begin(robot.id, "PlaceBall");
+  MotionConstraints c = context.rules_for(robot);
+  // The ball is not in play: the placer fetches it from wherever it lies, defense areas and
+  // the field's boundary included (the referee designates a point in the field).
+  c.avoid_own_defense_area = false;
+  c.avoid_opponent_defense_area = false;
+  c.opponent_defense_area_distance = 0.0;
+  c.max_speed.reset();  // the dribble play keeps its own, lower, limits with the ball
+  const PlayContext pc = context.play_context(robot, c);
+  BallTacticResult r;
+  r.tactic = "PlaceBall";
+  if (s.placed) {
+    // Placed: wait clear of the ball, facing it, without touching it on the way.
+    MotionConstraints away = c;
+    away.avoid_ball = true;
+    r.command = move_facing_ball(context.play_context(robot, away), s.park);
+    return r;
+  }
+  const Vec2 to_point = point - context.world.ball.position;
+  const double orientation =
+      to_point.norm() > kPlacementNear ? angle_of(to_point) : robot.orientation;
+  const AttackParams& ap = context.params.strategies.attack;
+  if (s.stalled(context.world.ball.position, context.world.time, ap.stall_distance,
+                ap.stall_time)) {
+    // The play has not moved the ball for a while (it lost it and waits for it on the front):
+    // start over from grabbing it.
+    s.dribble.reset();
+  }
+  r.command = s.dribble.update(pc, point, orientation);
+  if (s.dribble.status() == PlayStatus::kDone) {
+    // Placed: wait 0.5 m from the ball, which the referee asks of every robot unless our free
+    // kick follows (rules 5.2; the AI does not read the referee's next command).
+    s.placed = true;
+    const Vec2 away = robot.position - context.world.ball.position;
+    const double n = away.norm();
+    const Vec2 dir = n > kPlacementNear ? Vec2(away / n) : Vec2(-1.0, 0.0);
+    s.park =
+        context.world.ball.position +
+        (context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin) * dir;
+  } else if (s.dribble.status() == PlayStatus::kFailed) {
+    s.dribble.reset();
+  }
+  return r;
+}
+
+}  // namespace susano::ai
