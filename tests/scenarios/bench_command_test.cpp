@@ -83,7 +83,7 @@ TEST(BenchCommand, BadInputIsNamedWithExitTwo) {
   const ProcessResult unknown =
       run_susano({"bench", "--ai", "chaser", "--opponents", "idle,nobody"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.describe();
-  EXPECT_NE(unknown.err.find("unknown opponent 'nobody' (controllers: chaser, idle"),
+  EXPECT_NE(unknown.err.find("unknown opponent 'nobody' (controllers: ai, chaser, idle"),
             std::string::npos)
       << unknown.err;
   const ProcessResult ai = run_susano({"bench", "--ai", "nobody", "--opponents", "idle"});
