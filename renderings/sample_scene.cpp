@@ -65,7 +65,13 @@ TraceFrame sample_frame_11v11() {
   f.referee.blue_score = 2;
   f.referee.yellow_score = 1;
   f.referee.stage_time_left = kStageTimeLeft;
-  f.events.push_back({"kick", kTime - 0.4, TeamColor::kBlue, 6u, kPassSpeed + 0.8, ""});
+  TraceEvent kick;
+  kick.type = "kick";
+  kick.t = kTime - 0.4;
+  kick.team = TeamColor::kBlue;
+  kick.id = 6u;
+  kick.speed = kPassSpeed + 0.8;
+  f.events.push_back(kick);
 
   Annotations& blue = f.blue_annotations;
   blue.strategy = "PassShoot";
