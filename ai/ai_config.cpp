@@ -9,27 +9,13 @@
 #include <sstream>
 
 #include "ai_config.pb.h"
+#include "common/text_format_errors.h"
 
 namespace susano::ai {
 
 namespace {
 
 namespace pb = google::protobuf;
-
-class FirstError : public pb::io::ErrorCollector {
- public:
-  void AddError(int line, pb::io::ColumnNumber column, const std::string& message) override {
-    if (found) return;
-    found = true;
-    this->line = line;
-    this->column = column;
-    this->message = message;
-  }
-  bool found = false;
-  int line = 0;
-  int column = 0;
-  std::string message;
-};
 
 /// One settable field: its path in the file ("possession.alpha"), its range and where it goes.
 struct FieldRule {
@@ -106,14 +92,15 @@ AiConfigError::AiConfigError(const std::string& path, int line, int column,
 
 AiParams parse_ai_config(std::string_view text, const std::string& path) {
   susano::ai_config::AiConfig file;
-  FirstError errors;
+  TextFormatFirstError errors;
   pb::TextFormat::ParseInfoTree tree;
   pb::TextFormat::Parser parser;
   parser.RecordErrorsTo(&errors);
   parser.WriteLocationsTo(&tree);
   if (!parser.ParseFromString(std::string(text), &file)) {
     throw AiConfigError(path, errors.line + 1, errors.column + 1,
-                        errors.found ? errors.message : "not an AI config in protobuf text format");
+                        errors.found ? explain_text_format_error(errors.message)
+                                     : "not an AI config in protobuf text format");
   }
   AiParams params;
   const pb::Reflection* top = file.GetReflection();

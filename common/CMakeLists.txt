@@ -21,6 +21,7 @@ add_library(susano_common
   line_file.cpp
   number_checks.cpp
   referee_situation.cpp
+  text_format_errors.cpp
   trace.cpp
 )
 target_include_directories(susano_common PUBLIC

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "common/geometry.h"
+#include "common/text_format_errors.h"
 
 namespace susano::scenarios {
 
@@ -47,56 +48,6 @@ std::string format_point(const Eigen::Vector2d& p) {
   char text[64];
   std::snprintf(text, sizeof text, "(%.3g, %.3g)", p.x(), p.y());
   return text;
-}
-
-/// Collects the parser's first error (0-based line and column).
-class FirstError : public pb::io::ErrorCollector {
- public:
-  void AddError(int line, pb::io::ColumnNumber column, const std::string& message) override {
-    if (found) return;
-    found = true;
-    this->line = line;
-    this->column = column;
-    this->message = message;
-  }
-  bool found = false;
-  int line = 0;
-  int column = 0;
-  std::string message;
-};
-
-/// "Message type "susano.scenario.X" has no field named "y"." gets the list of X's fields.
-std::string explain_parse_error(const std::string& message) {
-  const std::string at_end = "got: ";
-  if (message.size() >= at_end.size() &&
-      message.compare(message.size() - at_end.size(), at_end.size(), at_end) == 0) {
-    return message + "the end of the file (is a '}' missing?)";
-  }
-  const std::string marker = "Message type \"";
-  const auto start = message.find(marker);
-  const auto field_marker = message.find("has no field named");
-  if (start == std::string::npos || field_marker == std::string::npos) return message;
-  const auto name_start = start + marker.size();
-  const auto name_end = message.find('"', name_start);
-  if (name_end == std::string::npos) return message;
-  const std::string type = message.substr(name_start, name_end - name_start);
-  const pb::Descriptor* d = pb::DescriptorPool::generated_pool()->FindMessageTypeByName(type);
-  if (d == nullptr) return message;
-  std::string fields;
-  for (int i = 0; i < d->field_count(); ++i) {
-    fields += (fields.empty() ? "" : ", ") + d->field(i)->name();
-  }
-  std::string short_name = type;
-  if (const auto dot = short_name.rfind('.'); dot != std::string::npos) {
-    short_name = short_name.substr(dot + 1);
-  }
-  const auto field_start = message.find('"', field_marker);
-  const auto field_end =
-      field_start == std::string::npos ? std::string::npos : message.find('"', field_start + 1);
-  const std::string field = field_end == std::string::npos
-                                ? std::string("?")
-                                : message.substr(field_start + 1, field_end - field_start - 1);
-  return "unknown field '" + field + "' in " + short_name + " (expected one of: " + fields + ")";
 }
 
 /// A message of the file with its parse locations, for messages that point at a field.
@@ -382,8 +333,8 @@ class Checker {
     if (r.has_half_time_duration()) {
       check_time(n, "half_time_duration", r.half_time_duration(), true);
     }
-    if (!r.game() && (r.has_half_duration() || r.has_half_time_duration() ||
-                      r.has_first_kickoff_team())) {
+    if (!r.game() &&
+        (r.has_half_duration() || r.has_half_time_duration() || r.has_first_kickoff_team())) {
       n.fail("game", "half_duration, half_time_duration and first_kickoff_team need `game: true`");
     }
     if (r.has_first_kickoff_team() && !color_of(r.first_kickoff_team())) {
@@ -1082,7 +1033,7 @@ Scenario parse_scenario(std::string_view text, const std::string& path,
                         const ControllerRegistry& registry) {
   Scenario out;
   out.path = path;
-  FirstError errors;
+  TextFormatFirstError errors;
   pb::TextFormat::ParseInfoTree tree;
   pb::TextFormat::Parser parser;
   parser.RecordErrorsTo(&errors);
@@ -1090,7 +1041,7 @@ Scenario parse_scenario(std::string_view text, const std::string& path,
   parser.AllowPartialMessage(true);
   if (!parser.ParseFromString(std::string(text), &out.file)) {
     FileLocation where{path, errors.line + 1, errors.column + 1};
-    throw ScenarioFileError(where, errors.found ? explain_parse_error(errors.message)
+    throw ScenarioFileError(where, errors.found ? explain_text_format_error(errors.message)
                                                 : "not a scenario in protobuf text format");
   }
   const Node root(out.file, &tree, FileLocation{path, 1, 1});
