@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "common/field_geometry_proto.h"
+#include "common/geometry.h"
+#include "common/robot_specs.h"
 
 namespace susano::scenarios {
 
@@ -65,6 +67,10 @@ void ObservedWorld::update(const Observation& observation) {
     }
   }
   if (observation.referee) referee_.update(*observation.referee);
+  // Reports arrive in order: the last one of each robot is its latest.
+  for (const RobotFeedback& f : observation.feedback) {
+    if (f.id < contact_.size()) contact_[f.id] = f.dribbler_ball_contact;
+  }
 
   latest_per_camera(observation, frames_);
   const auto& frames = frames_;
@@ -105,6 +111,15 @@ void ObservedWorld::update(const Observation& observation) {
   const bool own_blue = own_color_ == TeamColor::kBlue;
   merge_robots(frames, own_blue, own_, dt);
   merge_robots(frames, !own_blue, opponents_, dt);
+  if (count == 0) {
+    // No camera sees the ball: one held by an own robot is hidden by it, on its front.
+    const double arm = RobotSpecs{}.center_to_dribbler + field_.ball_radius;
+    for (const SeenRobot& r : own_) {
+      if (!dribbler_contact(r.id.id)) continue;
+      ball_ = SeenBall{r.position + arm * unit_vector(r.orientation), r.velocity};
+      break;
+    }
+  }
   update_situation(observation);
 }
 

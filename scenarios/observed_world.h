@@ -47,7 +47,12 @@ class ObservedWorld {
   const FieldGeometry& field() const { return field_; }
   /// The ball model of the geometry packet (the default model until a packet carries one).
   const BallModel& ball_model() const { return ball_model_; }
+  /// The ball: the cameras' (kept where last seen while they miss it), or on the front of an own
+  /// robot whose radio feedback says the ball touches its dribbler while no camera sees the
+  /// ball (under `realistic` the robot hides a ball it holds).
   const std::optional<SeenBall>& ball() const { return ball_; }
+  /// True when own robot `id`'s latest radio feedback said the ball touches its dribbler.
+  bool dribbler_contact(std::uint32_t id) const { return id < contact_.size() && contact_[id]; }
   /// Own and opponent robots, ordered by id. A robot the cameras missed for a moment (less than
   /// kKeepUnseen) stays, moved on at its last velocity.
   const std::vector<SeenRobot>& own_robots() const { return own_; }
@@ -82,6 +87,7 @@ class ObservedWorld {
   bool field_from_packet_ = false;
   BallModel ball_model_;
   std::optional<SeenBall> ball_;
+  std::array<bool, kRobotIdsPerTeam> contact_{};  // per own id: the latest feedback's contact
   std::vector<SeenRobot> own_;
   std::vector<SeenRobot> opponents_;
   RefereeSituationTracker referee_;

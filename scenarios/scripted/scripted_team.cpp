@@ -90,7 +90,7 @@ RobotCommand ScriptedTeam::place_ball(const SeenRobot& robot, const Eigen::Vecto
   dribble.acceleration = params_.placement_braking;
   dribble.dribbler_rpm = params_.placement_dribbler_rpm;
   dribble.hold_distance = params_.placement_grab_tolerance;
-  const bool holding = holds_ball(robot, ball, dribble);
+  const bool holding = holds_ball(robot, ball, dribble, world_.dribbler_contact(robot.id.id));
   const Eigen::Vector2d to_target = target - ball;
   if (to_target.norm() < params_.placement_done_distance &&
       (!holding || robot.velocity.norm() < kStill)) {

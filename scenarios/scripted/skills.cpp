@@ -82,7 +82,9 @@ RobotCommand kick_ball_towards(const FieldGeometry& field, const SeenRobot& robo
   return c;
 }
 
-bool holds_ball(const SeenRobot& robot, const Eigen::Vector2d& ball, const DribbleLimits& limits) {
+bool holds_ball(const SeenRobot& robot, const Eigen::Vector2d& ball, const DribbleLimits& limits,
+                bool dribbler_contact) {
+  if (dribbler_contact) return true;
   const Eigen::Vector2d to_ball = ball - robot.position;
   return to_ball.norm() < kBallOnFront + limits.hold_distance &&
          std::abs(normalize_angle(angle_of(to_ball) - robot.orientation)) < limits.hold_angle;

@@ -44,8 +44,11 @@ struct DribbleLimits {
   double hold_angle = 0.3;            // [rad] ball direction off the heading that still counts
 };
 
-/// True when the ball sits on the robot's front, by the limits' tolerances.
-bool holds_ball(const SeenRobot& robot, const Eigen::Vector2d& ball, const DribbleLimits& limits);
+/// True when the ball sits on the robot's front, by the limits' tolerances, or when the robot's
+/// radio feedback says the ball touches its dribbler (`dribbler_contact`: the vision's offsets,
+/// up to 2 cm between ball and robot under `realistic`, can put a held ball outside them).
+bool holds_ball(const SeenRobot& robot, const Eigen::Vector2d& ball, const DribbleLimits& limits,
+                bool dribbler_contact = false);
 
 /// Drives onto the ball facing it with the dribbler on, slowing down for the last stretch.
 RobotCommand take_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,

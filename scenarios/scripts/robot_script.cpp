@@ -127,7 +127,7 @@ RobotCommand ScriptController::act(const SeenRobot& robot, const ScriptAction& a
       DribbleLimits d = params_.dribble;
       d.dribbler_rpm = chase->dribbler_rpm;
       c = take_ball(robot, ball->position, params_.motion, d);
-      progress.done = holds_ball(robot, ball->position, d);
+      progress.done = holds_ball(robot, ball->position, d, world_.dribbler_contact(robot.id.id));
     }
   } else if (const auto* mark = std::get_if<MarkAction>(&action.kind)) {
     const SeenRobot* marked = find_robot(mark->robot);
@@ -167,7 +167,7 @@ RobotCommand ScriptController::act(const SeenRobot& robot, const ScriptAction& a
       DribbleLimits d = params_.dribble;
       d.speed = dribble->speed;
       d.dribbler_rpm = dribble->dribbler_rpm;
-      if (!holds_ball(robot, ball->position, d)) {
+      if (!holds_ball(robot, ball->position, d, world_.dribbler_contact(robot.id.id))) {
         c = take_ball(robot, ball->position, params_.motion, d);
       } else {
         c = carry_ball(robot, dribble->target, progress.last_velocity, params_.tick_interval, d);
@@ -183,7 +183,7 @@ RobotCommand ScriptController::act(const SeenRobot& robot, const ScriptAction& a
     if (ball) {
       c = receive_ball(robot, *ball, params_.motion, receive->dribbler_rpm);
       DribbleLimits d = params_.dribble;
-      if (holds_ball(robot, ball->position, d)) {
+      if (holds_ball(robot, ball->position, d, world_.dribbler_contact(robot.id.id))) {
         progress.done = true;
       }
       if (progress.done) {

@@ -57,6 +57,33 @@ TEST(ObservedWorld, MergesCamerasAndSplitsTheTeams) {
   EXPECT_EQ(world.own_color(), TeamColor::kBlue);
 }
 
+TEST(ObservedWorld, AHiddenBallIsOnTheFrontOfTheRobotWhoseFeedbackSaysItHoldsIt) {
+  ObservedWorld world(TeamColor::kBlue);
+  Observation first = observation_at(0.0);
+  SSL_DetectionFrame& seen = add_frame(first, 0, 0.0);
+  add_ball(seen, {0.0965, 0.0});
+  add_robot(seen, TeamColor::kBlue, 2, {0.0, 0.0}, 0.0);
+  first.feedback.push_back({2, true});
+  world.update(first);
+  EXPECT_TRUE(world.dribbler_contact(2));
+  EXPECT_FALSE(world.dribbler_contact(1));
+
+  // The robot turned a quarter round with the ball; no camera sees the ball now.
+  Observation second = observation_at(0.015);
+  add_robot(add_frame(second, 0, 0.015), TeamColor::kBlue, 2, {0.0, 0.0}, kPi / 2.0);
+  world.update(second);
+  ASSERT_TRUE(world.ball());
+  expect_near(world.ball()->position, {0.0, 0.0965});
+
+  // Contact lost (the ball rolled off): the ball stays where it was last put.
+  Observation third = observation_at(0.03);
+  add_robot(add_frame(third, 0, 0.03), TeamColor::kBlue, 2, {0.0, 0.0}, kPi);
+  third.feedback.push_back({2, false});
+  world.update(third);
+  EXPECT_FALSE(world.dribbler_contact(2));
+  expect_near(world.ball()->position, {0.0, 0.0965});
+}
+
 TEST(ObservedWorld, TakesTheLatestFrameOfEachCamera) {
   ObservedWorld world(TeamColor::kYellow);
   Observation o = observation_at(0.2);
