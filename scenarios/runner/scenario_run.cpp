@@ -90,7 +90,8 @@ sim::MatchConfig match_config(const Scenario& scenario, const RunOptions& option
   config.duration = file.time_limit();
 
   config.realism = scenario.realism;
-  if (options.realism_preset) {
+  // A pinned realism is what the scenario checks: --realism leaves it alone.
+  if (options.realism_preset && !file.realism().pinned()) {
     auto preset = sim::realism_preset(*options.realism_preset);
     if (!preset)
       throw std::invalid_argument("unknown realism preset '" + *options.realism_preset + "'");

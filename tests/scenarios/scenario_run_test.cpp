@@ -2,6 +2,7 @@
 // values), early stops, expected failures, parallel runs identical to serial ones, JUnit XML.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -138,6 +139,25 @@ TEST(ScenarioRun, TheSeedChangesTheNoiseNotTheVerdictOfARobustScenario) {
   EXPECT_EQ(a.trace_hash, c.trace_hash) << "same seed, same run";
   EXPECT_EQ(a.seed, 1u);
   EXPECT_EQ(b.seed, 2u);
+}
+
+TEST(ScenarioRun, APinnedRealismIsNotReplacedByTheRunnersPreset) {
+  const auto run_with = [](const std::string& realism, std::optional<std::string> preset) {
+    // A kick: the realistic kicker's noise changes where the ball goes.
+    const Scenario s = parse_scenario(
+        "name: \"kick\"\ntime_limit: 1\nreferee { autoref: false }\nball { position { x: -1 y: "
+        "0 } }\nblue { robot { id: 1 position { x: -1.0965 y: 0 } action { kick { target { x: 1 "
+        "y: 0 } speed: 2 } } } }\n" +
+            realism + "expect { always { ball_in { region { area: FIELD } } } }\n",
+        "mem.scenario", default_controllers());
+    RunOptions o;
+    o.realism_preset = std::move(preset);
+    return run_scenario(s, default_controllers(), o).trace_hash;
+  };
+  const std::string pinned = "realism { preset: \"none\" pinned: true }\n";
+  const std::string loose = "realism { preset: \"none\" }\n";
+  EXPECT_EQ(run_with(pinned, "realistic"), run_with(pinned, std::nullopt));
+  EXPECT_NE(run_with(loose, "realistic"), run_with(loose, std::nullopt)) << "not pinned: replaced";
 }
 
 TEST(BatchRun, ParallelRunsGiveTheSameResultsInTheSameOrder) {
