@@ -185,7 +185,10 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
     const bool committed = gap < params_.strike_commit_distance && !passed;
     if ((off_line && !committed) || passed) phase_ = Phase::kApproach;
   } else {
-    const bool there = (robot.position - behind).norm() < params_.behind_tolerance;
+    // At the behind point, or farther back on the kick line (lateral is checked below).
+    const double back = -along - behind_distance;
+    const bool there = (robot.position - behind).norm() < params_.behind_tolerance ||
+                       (back >= 0.0 && back < params_.behind_back_tolerance);
     const bool still = (robot.velocity - predicted.velocity).norm() < params_.strike_start_speed &&
                        std::abs(robot.angular_velocity) < params_.strike_start_angular_speed;
     if (there && still && std::abs(lateral) < params_.lateral_tolerance &&

@@ -55,8 +55,12 @@ struct KickPlayParams {
   double abort_factor = 3.0;
   /// [m] ... except when the front is closer to the ball than this: then it kicks.
   double strike_commit_distance = 0.04;
-  /// [m] from the behind point within which the robot counts as there (lined up, turning).
+  /// [m] from the behind point within which the robot counts as there (lined up, turning) ...
   double behind_tolerance = 0.04;
+  /// [m] ... or farther back than it by up to this, on the kick line: the strike drives in from
+  /// there as well, and a robot that the navigation stops a few centimetres short (under
+  /// `realistic` the ball and the robot are seen with different 2 cm offsets) still kicks.
+  double behind_back_tolerance = 0.1;
   /// [m/s] an average approach speed, to predict where a rolling ball will be when the robot
   /// gets behind it.
   double approach_speed = 1.5;

@@ -38,6 +38,8 @@ struct RobotSkills {
   /// moved the ball for a while starts over (stalled()).
   Vec2 watch_ball = Vec2::Zero();
   double watch_since = -1.0;
+  /// Goalie: [s] since when the ball has lain in our defense area in play (-1: it does not).
+  double area_since = -1.0;
   /// True when the ball at `ball` [m] has stayed within `distance` [m] for `seconds` [s] by
   /// `now` [s]; restarts the watch then (and whenever the ball moves).
   bool stalled(const Vec2& ball, double now, double distance, double seconds) {
