@@ -240,10 +240,11 @@ TEST_P(Situations, OurFreeKickIsTakenWithoutASecondTouch) {
   EXPECT_LE(doubles, 1) << r.describe();
 }
 
-// Disabled: the referee does not start our penalty within 20 s in this set-up (not yet
-// investigated: the positions of one team are not ready); their penalty is tested above.
-TEST_P(Situations, DISABLED_OurPenaltyIsShotAtTheGoal) {
-  Harness h(GetParam());  // idle: its keeper stands on its goal line, so the kick can start
+// The opponent must obey the penalty too: the referee starts the kick only once every robot
+// but our kicker is 1 m behind the ball (rules 5.3.5), which `idle`'s robots, standing in their
+// own half, never are. `wall` takes the positions, its keeper on its goal line.
+TEST_P(Situations, OurPenaltyIsShotAtTheGoal) {
+  Harness h(GetParam(), "wall");
   const double mark = h.field().half_length() - h.field().goal_center_to_penalty_mark;
   h.place_ball(mark, 0.0);
   h.run(3.0);
@@ -252,6 +253,11 @@ TEST_P(Situations, DISABLED_OurPenaltyIsShotAtTheGoal) {
   EXPECT_EQ(h.match.referee().command(), Referee_Command_NORMAL_START);
   // The kicker plays the ball within the 10 s of the penalty (rules 5.3.5).
   EXPECT_TRUE(ball_moves(h, Vec2(mark, 0.0), 0.1, 10.0));
+  // A shot, not a push: within a second it has covered most of the 6 m to the goal (at the
+  // 5.5 m/s of a shot), or it is in.
+  h.run(1.0);
+  const bool scored = h.match.referee().message().blue().score() > 0;
+  EXPECT_TRUE(scored || h.ball().x() > mark + 3.0) << "ball at " << h.ball().transpose();
   EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
 }
 
