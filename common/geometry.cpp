@@ -41,9 +41,27 @@ std::optional<double> collinear_overlap_start(const Vec2& origin, const Vec2& d,
   return start;
 }
 
+/// [rad] |angle| up to which normalize_angle subtracts a turn instead of calling
+/// std::remainder: three half-turns, where the subtraction is still exact.
+constexpr double kNormalizeFastRange = 3.0 * kPi;
+
 }  // namespace
 
 double normalize_angle(double angle) {
+  // Within three half-turns of the interval one subtraction of a turn is exact (Sterbenz: both
+  // operands within a factor of two), so the branches give exactly std::remainder's result,
+  // at a fraction of its cost (angles in the AI are nearly always differences of two
+  // normalized angles).
+  if (angle > -kPi && angle <= kPi) return angle;
+  if (angle > kPi && angle <= kNormalizeFastRange) {
+    const double r = angle - kTwoPi;
+    return r > kPi ? r - kTwoPi : r;
+  }
+  if (angle < -kPi && angle >= -kNormalizeFastRange) {
+    const double r = angle + kTwoPi;
+    if (r == 0.0) return -0.0;  // std::remainder's zero takes the sign of its argument
+    return r <= -kPi ? r + kTwoPi : r;
+  }
   if (!std::isfinite(angle)) return angle;
   // std::remainder gives [-pi, pi]; move -pi to +pi so the interval is (-pi, pi].
   double r = std::remainder(angle, kTwoPi);

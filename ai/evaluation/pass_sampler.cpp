@@ -90,6 +90,7 @@ void PassSampler::start_round() {
 void PassSampler::reset() {
   n_results_ = 0;
   grid_cursor_ = 0;
+  since_search_ = 0;
 }
 
 void PassSampler::add_candidate(const WorldState& world, const BallModel& model, const Vec2& point,
@@ -202,6 +203,14 @@ std::span<const PassRating> PassSampler::sample(const WorldState& world, const B
 
 std::span<const PassRating> PassSampler::update(const WorldState& world, const BallModel& model,
                                                 std::optional<std::uint32_t> passer) {
+  // Between searches: the last one's passes, for the same passer.
+  if (since_search_ > 0 && since_search_ < params_.update_interval && passer == searched_passer_) {
+    ++since_search_;
+    ratings_ = 0;
+    return std::span(results_).first(static_cast<std::size_t>(n_results_));
+  }
+  since_search_ = 1;
+  searched_passer_ = passer;
   // Last tick's passes where they are now, then one local-search step each.
   std::array<PassRating, kMaxPassResults> kept;
   std::array<double, kMaxPassResults> kept_steps;

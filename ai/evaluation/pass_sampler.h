@@ -42,6 +42,11 @@ struct PassSamplerParams {
   int results = 3;
   /// Grid points one update() rates (round robin: Division A's 72 in four ticks).
   int grid_points_per_update = 18;
+  /// update() searches on every this many calls and returns the passes of its last search on
+  /// the calls between (Susano's choice for speed: ratings two ticks old are 30 ms old, which
+  /// is far below the second a pass takes; the sampler was the largest part of the AI tick).
+  /// A different passer, or a reset(), searches at once.
+  int update_interval = 3;
   /// How each pass is rated.
   PassParams pass;
 };
@@ -58,7 +63,8 @@ class PassSampler {
   std::span<const PassRating> sample(const WorldState& world, const BallModel& model,
                                      std::optional<std::uint32_t> passer);
   /// One tick of a search spread over ticks (as Thunderbots keep and improve their passes): last
-  /// tick's passes re-rated and moved one search step, our robots' spots, the next grid points.
+  /// tick's passes re-rated and moved one search step, our robots' spots, the next grid points;
+  /// on every update_interval-th call only, the last search's passes otherwise.
   std::span<const PassRating> update(const WorldState& world, const BallModel& model,
                                      std::optional<std::uint32_t> passer);
   /// Forget the passes kept for update() and restart its grid round.
@@ -98,7 +104,9 @@ class PassSampler {
   std::array<PassRating, kMaxPassResults> results_;
   std::array<double, kMaxPassResults> result_steps_{};
   int n_results_ = 0;
-  int grid_cursor_ = 0;  // next grid point of update()
+  int grid_cursor_ = 0;   // next grid point of update()
+  int since_search_ = 0;  // update() calls since its last search (0: search on the next)
+  std::optional<std::uint32_t> searched_passer_;  // the passer of update()'s last search
   int ratings_ = 0;
 };
 

@@ -10,7 +10,9 @@ double AxisRectangle::signed_distance(const Vec2& p) const {
   const double dx = std::max(min.x() - p.x(), p.x() - max.x());
   const double dy = std::max(min.y() - p.y(), p.y() - max.y());
   if (dx <= 0.0 && dy <= 0.0) return std::max(dx, dy);
-  return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+  const double ox = std::max(dx, 0.0);
+  const double oy = std::max(dy, 0.0);
+  return std::sqrt(ox * ox + oy * oy);  // not std::hypot: far from overflow, and cheaper
 }
 
 AxisRectangle AxisRectangle::grown(double margin) const {

@@ -32,7 +32,11 @@ Vec2 follow_velocity(const Vec2& velocity, const Vec2& command, const RobotLimit
   const double along_limit =
       (along < 0.0 ? limits.acc_brake_absolute_max : limits.acc_speedup_absolute_max) * dt;
   const double across_limit = limits.acc_speedup_absolute_max * dt;
-  const double ratio = std::hypot(along / along_limit, across.norm() / across_limit);
+  // sqrt of the sum of squares, not std::hypot: the terms are far from overflow, and hypot
+  // costs several times as much.
+  const double along_ratio = along / along_limit;
+  const double across_ratio = across.norm() / across_limit;
+  const double ratio = std::sqrt(along_ratio * along_ratio + across_ratio * across_ratio);
   return ratio <= 1.0 ? goal : Vec2(velocity + change / ratio);
 }
 

@@ -37,6 +37,34 @@ TEST(Angles, NormalizeIntoHalfOpenInterval) {
   EXPECT_TRUE(std::isnan(normalize_angle(kNaN)));
 }
 
+TEST(Angles, NormalizeIsBitIdenticalToRemainder) {
+  // The fast path near the interval must not change a single result (matches hash them).
+  const auto reference = [](double a) {
+    double r = std::remainder(a, kTwoPi);
+    if (r <= -kPi) r += kTwoPi;
+    return r;
+  };
+  const double specials[] = {kPi,
+                             -kPi,
+                             3.0 * kPi,
+                             -3.0 * kPi,
+                             kTwoPi,
+                             -kTwoPi,
+                             -0.0,
+                             0.0,
+                             std::nextafter(kPi, 10.0),
+                             std::nextafter(-kPi, -10.0),
+                             std::nextafter(3.0 * kPi, 0.0),
+                             std::nextafter(3.0 * kPi, 10.0),
+                             std::nextafter(-3.0 * kPi, 0.0),
+                             std::nextafter(-3.0 * kPi, -10.0)};
+  for (double a : specials) {
+    EXPECT_EQ(normalize_angle(a), reference(a)) << a;
+    EXPECT_EQ(std::signbit(normalize_angle(a)), std::signbit(reference(a))) << a;
+  }
+  for (double a = -12.0; a < 12.0; a += 1.0e-4) EXPECT_EQ(normalize_angle(a), reference(a)) << a;
+}
+
 TEST(Angles, DifferenceIsShortestSignedRotation) {
   EXPECT_NEAR(angle_difference(0.1, -0.1), 0.2, kEps);
   EXPECT_NEAR(angle_difference(-0.1, 0.1), -0.2, kEps);

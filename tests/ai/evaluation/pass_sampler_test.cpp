@@ -2,6 +2,7 @@
 // distinct passes best first, refines by local search, and is deterministic and allocation-free.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <span>
 
 #include "ai/evaluation/pass_sampler.h"
@@ -111,13 +112,38 @@ TEST(PassSamplerUpdate, SpreadOverTicksItFindsAtLeastAsGoodAPass) {
   PassSampler full;
   const double best_at_once = full.sample(w, fixture::model(), 0u)[0].rating;
   PassSampler ticks;
+  const int interval = ticks.params().update_interval;
   std::span<const PassRating> passes;
-  for (int t = 0; t < 6; ++t) passes = ticks.update(w, fixture::model(), 0u);
+  int most_ratings = 0;
+  for (int t = 0; t < 6 * interval; ++t) {
+    passes = ticks.update(w, fixture::model(), 0u);
+    most_ratings = std::max(most_ratings, ticks.ratings());
+  }
   ASSERT_FALSE(passes.empty());
   EXPECT_GE(passes[0].rating, best_at_once);
   EXPECT_EQ(passes[0].receiver, 1u);
   // Each tick does a bounded share of the work.
-  EXPECT_LT(ticks.ratings(), full.ratings());
+  EXPECT_GT(most_ratings, 0);
+  EXPECT_LT(most_ratings, full.ratings());
+}
+
+TEST(PassSamplerUpdate, SearchesOnEveryIntervalthCallOrForANewPasser) {
+  const WorldState w = scene();
+  PassSampler sampler;
+  ASSERT_GE(sampler.params().update_interval, 2);
+  (void)sampler.update(w, fixture::model(), 0u);
+  const int searched = sampler.ratings();
+  EXPECT_GT(searched, 0);
+  const PassRating first = sampler.update(w, fixture::model(), 0u)[0];
+  EXPECT_EQ(sampler.ratings(), 0);  // between searches: the last search's passes
+  (void)sampler.update(w, fixture::model(), 2u);
+  EXPECT_GT(sampler.ratings(), 0);  // another passer: a search at once
+  (void)sampler.update(w, fixture::model(), 0u);
+  EXPECT_GT(sampler.ratings(), 0);
+  sampler.reset();
+  (void)sampler.update(w, fixture::model(), 0u);
+  EXPECT_GT(sampler.ratings(), 0);  // after a reset: at once
+  EXPECT_GT(first.rating, 0.0);
 }
 
 TEST(PassSamplerUpdate, FollowsAMovingReceiver) {
