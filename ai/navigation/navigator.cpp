@@ -19,6 +19,7 @@ Navigator::Navigator(const RobotSpecs& specs, const NavigationParams& params)
     : specs_(specs), params_(params), planner_(params.planner) {
   for (Slot& s : slots_) s.motion = MotionController(params.motion);
   obstacles_.set_grid(planner_.grid());
+  theirs_.set_grid(planner_.grid());
 }
 
 const TrackedRobot* Navigator::find_ours(std::uint32_t id) const {
@@ -53,6 +54,25 @@ void Navigator::begin_tick(const WorldState& world) {
     for (int k = 0; k < grid.count; ++k) s.samples[k] = s.path.position(age + grid.time(k));
     box_samples(s);
   }
+  build_their_obstacles();
+}
+
+void Navigator::build_their_obstacles() {
+  theirs_.clear();
+  const WorldState& w = *world_;
+  const ObstacleParams& p = params_.obstacles;
+  // The world state is at w.time; the grid starts a command latency later.
+  const double lead = grid_start_ - w.time;
+  for (const TrackedRobot& o : w.theirs) {
+    const Vec2 v = moving_velocity(o.velocity);
+    theirs_.add(make_moving_circle(ObstacleSource::kTheirRobot, o.id, o.position + v * lead, v,
+                                   specs_.radius + w.field.max_robot_radius + p.robot_margin,
+                                   p.their_motion_horizon, p.their_radius_growth, planner_.grid()));
+  }
+}
+
+Vec2 Navigator::moving_velocity(const Vec2& v) const {
+  return v.allFinite() && v.norm() >= params_.obstacles.standing_speed ? v : Vec2(Vec2::Zero());
 }
 
 void Navigator::box_samples(Slot& slot) {
@@ -77,9 +97,6 @@ void Navigator::build_obstacles(std::uint32_t self, const MotionConstraints& c) 
   // The world state is at w.time; the grid starts a command latency later.
   const double lead = grid_start_ - w.time;
 
-  const auto moving = [&](const Vec2& v) {
-    return v.allFinite() && v.norm() >= p.standing_speed ? v : Vec2(Vec2::Zero());
-  };
   for (const TrackedRobot& o : w.ours) {
     if (o.id == self || o.id >= kSlots) continue;
     const Slot& s = slots_[o.id];
@@ -91,17 +108,12 @@ void Navigator::build_obstacles(std::uint32_t self, const MotionConstraints& c) 
       if (!s.planned_this_tick) mate.relevance = p.later_team_mate_relevance;
       obstacles_.add(mate, s.boxes);
     } else {
-      const Vec2 v = moving(o.velocity);
+      const Vec2 v = moving_velocity(o.velocity);
       obstacles_.add(make_moving_circle(ObstacleSource::kOurRobot, o.id, o.position + v * lead, v,
                                         clearance, p.our_motion_horizon, 0.0, grid));
     }
   }
-  for (const TrackedRobot& o : w.theirs) {
-    const Vec2 v = moving(o.velocity);
-    obstacles_.add(make_moving_circle(ObstacleSource::kTheirRobot, o.id, o.position + v * lead, v,
-                                      r + w.field.max_robot_radius + p.robot_margin,
-                                      p.their_motion_horizon, p.their_radius_growth, grid));
-  }
+  for (int i = 0; i < theirs_.size(); ++i) obstacles_.add_from(theirs_, i);
   const TrackedBall& ball = w.ball;
   const Vec2 ball_now = ball.position + ball.velocity * lead;
   if (c.ball_distance) {

@@ -129,6 +129,10 @@ class Navigator {
 
   const TrackedRobot* find_ours(std::uint32_t id) const;
   void build_obstacles(std::uint32_t self, const MotionConstraints& constraints);
+  /// The opponents' obstacles of this tick into theirs_.
+  void build_their_obstacles();
+  /// `v` [m/s], or zero for a robot predicted to stand (ObstacleParams::standing_speed).
+  Vec2 moving_velocity(const Vec2& v) const;
   void keep_path(Slot& slot, const Path& path, double start);
   /// The boxes around the slot's samples.
   void box_samples(Slot& slot);
@@ -138,6 +142,7 @@ class Navigator {
   PathPlanner planner_;
   std::array<Slot, kSlots> slots_;
   ObstacleSet obstacles_;
+  ObstacleSet theirs_;  // the opponents, the same for every robot: built once per tick
   const WorldState* world_ = nullptr;
   double grid_start_ = 0.0;  // [s] time of grid sample 0 this tick
   int full_searches_ = 0;    // this tick's

@@ -289,6 +289,16 @@ void ObstacleSet::add(const Obstacle& o, std::span<const AxisRectangle> sample_b
   ++size_;
 }
 
+void ObstacleSet::add_from(const ObstacleSet& other, int i) {
+  if (size_ == items_.size()) {
+    ++dropped_;
+    return;
+  }
+  items_[size_] = other.items_[static_cast<std::size_t>(i)];
+  reach_[size_] = other.reach_[static_cast<std::size_t>(i)];
+  ++size_;
+}
+
 CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& obstacles,
                                const CollisionCheckParams& params) {
   CollisionCheck result;

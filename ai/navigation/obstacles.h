@@ -152,6 +152,8 @@ class ObstacleSet {
   /// Adds a kSampledCircle whose samples' boxes per stretch (chunk_boxes(), without the radius)
   /// are known already: the same as add(o), without going over the samples again.
   void add(const Obstacle& o, std::span<const AxisRectangle> sample_boxes);
+  /// Adds obstacle `i` of `other` (built on the same grid) with its reach, as add() made it.
+  void add_from(const ObstacleSet& other, int i);
   std::span<const Obstacle> obstacles() const { return {items_.data(), size_}; }
   const Obstacle& operator[](int i) const { return items_[static_cast<std::size_t>(i)]; }
   int size() const { return static_cast<int>(size_); }
