@@ -51,7 +51,9 @@ void Navigator::begin_tick(const WorldState& world) {
       s.has_path = false;
       continue;
     }
-    for (int k = 0; k < grid.count; ++k) s.samples[k] = s.path.position(age + grid.time(k));
+    // The grid's times on the path: position() at each, with the phases walked once.
+    for (int k = 0; k < grid.count; ++k) times_[static_cast<std::size_t>(k)] = age + grid.time(k);
+    s.path.sample(times_.data(), grid.count, s.samples.data(), scratch_.data());
     box_samples(s);
   }
   build_their_obstacles();

@@ -143,6 +143,8 @@ class Navigator {
   std::array<Slot, kSlots> slots_;
   ObstacleSet obstacles_;
   ObstacleSet theirs_;  // the opponents, the same for every robot: built once per tick
+  std::array<double, PathPlanner::kMaxSamples> times_{};    // [s] for sampling kept paths
+  std::array<double, PathPlanner::kMaxSamples> scratch_{};  // for Path::sample
   const WorldState* world_ = nullptr;
   double grid_start_ = 0.0;  // [s] time of grid sample 0 this tick
   int full_searches_ = 0;    // this tick's

@@ -106,10 +106,12 @@ void RunningStrategy::plan(StrategyContext& context, TeamPlan& plan) {
       plan.pass_line = {{world.ball.position, pass.point}};
       if (r.held) context.memory.end_pass();
     } else {
-      // Passes only for a ball the taker can kick now (a moving one is trapped first).
+      // Passes only for a ball the taker can kick now (a moving one is trapped first), and not
+      // while an opponent is at it (the kick is a poke then: no search needed).
       std::span<const PassRating> passes;
       if (!world.ball.flying &&
-          world.ball.velocity.norm() <= context.params.kick.max_ball_speed_to_kick) {
+          world.ball.velocity.norm() <= context.params.kick.max_ball_speed_to_kick &&
+          !ball_contested(context)) {
         passes = context.passes.update(world, context.ball_model, taker.id);
       }
       const BallTacticResult r = take_ball(context, taker, context.rules_for(taker), passes);

@@ -4,25 +4,25 @@
 
 namespace susano::ai {
 
+bool ball_contested(const StrategyContext& context) {
+  const Vec2& ball = context.world.ball.position;
+  for (const TrackedRobot& o : context.world.theirs) {
+    if ((o.position - ball).norm() <= context.params.strategies.attack.contest_distance) {
+      return true;
+    }
+  }
+  return false;
+}
+
 KickChoice choose_kick(const StrategyContext& context, const TrackedRobot& kicker,
                        std::span<const PassRating> passes) {
   const WorldState& world = context.world;
   const AttackParams& ap = context.params.strategies.attack;
-  const Shot shot =
-      evaluate_shot(world, context.ball_model, world.ball.position, kicker.id, context.params.shot);
-  const PassRating* best = nullptr;
-  for (const PassRating& p : passes) {
-    if (p.receiver && *p.receiver != kicker.id && p.rating >= ap.min_pass_rating) {
-      best = &p;
-      break;
-    }
-  }
   KickChoice c;
   // An opponent at the ball: no time to walk round it for a shot or a pass; poke the ball on
   // from where the kicker stands, away from our goal (the seed's DrawBall).
   const Vec2& ball = world.ball.position;
-  for (const TrackedRobot& o : world.theirs) {
-    if ((o.position - ball).norm() > ap.contest_distance) continue;
+  if (ball_contested(context)) {
     Vec2 dir = ball - kicker.position;
     if (dir.norm() < 1e-6) dir = Vec2(1.0, 0.0);
     dir.normalize();
@@ -31,6 +31,15 @@ KickChoice choose_kick(const StrategyContext& context, const TrackedRobot& kicke
     c.goal.aim = ball + ap.poke_distance * dir;
     c.goal.arrival_speed = ap.poke_arrival_speed;
     return c;
+  }
+  const Shot shot =
+      evaluate_shot(world, context.ball_model, world.ball.position, kicker.id, context.params.shot);
+  const PassRating* best = nullptr;
+  for (const PassRating& p : passes) {
+    if (p.receiver && *p.receiver != kicker.id && p.rating >= ap.min_pass_rating) {
+      best = &p;
+      break;
+    }
   }
   const bool shot_good = shot.open && shot.rating >= ap.min_shot_rating;
   const bool pass_better = best != nullptr && best->rating > ap.pass_over_shot * shot.rating;

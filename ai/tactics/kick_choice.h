@@ -22,6 +22,10 @@ struct KickChoice {
   double rating = 0.0;         // of the chosen shot or pass
 };
 
+/// An opponent within contest_distance of the ball: the kick is a poke (DrawBall), whatever the
+/// passes (the strategy need not search them).
+bool ball_contested(const StrategyContext& context);
+
 /// With an opponent at the ball (contest_distance), a poke on from where the kicker stands
 /// (DrawBall). Else a shot when it rates at least min_shot_rating and no pass rates pass_over_shot
 /// times more; else the best pass of `passes` (best first) rated at least min_pass_rating; else the
