@@ -221,8 +221,7 @@ PathPlan PathPlanner::plan(const Vec2& position, const Vec2& velocity, const Vec
     const double base = to_target.squaredNorm() > 0.0 ? angle_of(to_target) : 0.0;
     const bool wanted = !incumbent_free_ && memory.full_search_wait <= 0;
     full = wanted && may_search_all;
-    const int part = incumbent_free_ ? params_.ring_per_tick_free : params_.ring_per_tick;
-    const int walk = full ? ring : std::clamp(part, 0, ring);
+    const int walk = full ? ring : std::clamp(params_.ring_per_tick, 0, ring);
     if (full) {
       memory.full_search_wait = params_.full_search_interval;
     } else if (!wanted) {

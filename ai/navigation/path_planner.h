@@ -36,10 +36,6 @@ struct PathPlannerParams {
   /// previous choice carries the result. A new decision (nothing before, or the previous
   /// choice collides) walks the whole ring ...
   int ring_per_tick = 6;
-  /// ... and this many while the previous choice is free (it only looks for something clearly
-  /// better, which the hysteresis keeps rare: Susano's choice for speed, the ring search was the
-  /// largest part of the AI tick).
-  int ring_per_tick_free = 3;
   /// ... but at most once in this many ticks, so that a robot with no free way (boxed in, or
   /// its target taken) does not pay the whole search every tick.
   int full_search_interval = 4;
