@@ -101,6 +101,10 @@ struct StrategyParams {
   /// relative a foul of the faster robot (rules 8.4.2), and robots of both teams cross the field
   /// to their positions then. Susano's choice: the STOP speed.
   double set_piece_max_speed = 1.5;
+  /// [s] one of our robots that vision has not seen for this long is no longer commanded (it
+  /// was taken off the field): well above the 35 ms delay of `realistic` and a few missed
+  /// frames (2 % each), well below the tracker's 0.5 s timeout.
+  double robot_absent_after = 0.15;
 };
 
 /// The whole AI.

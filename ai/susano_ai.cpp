@@ -1,6 +1,8 @@
 #include "ai/susano_ai.h"
 
+#include <algorithm>
 #include <array>
+#include <iterator>
 
 namespace susano::ai {
 
@@ -26,6 +28,7 @@ void SusanoAi::tick(const Observation& observation, TeamCommand& command) {
   // piece's ball is in play, which the referee's command does not.
   world_ = tracker_.update(observation);
   world_.situation = ball_in_play_.update(world_);
+  keep_robots_on_field(observation);
   const WorldState& world = world_;
   const TeamFrame frame(observation.own_goal_on_positive_x);
   const Possession possession = possession_.update(world);
@@ -39,6 +42,30 @@ void SusanoAi::tick(const Observation& observation, TeamCommand& command) {
   execute(frame, command);
   annotate(frame, command);
   tracker_.set_commands(command, observation.time);
+}
+
+void SusanoAi::keep_robots_on_field(const Observation& observation) {
+  // The simulator rejects a command for a robot that is not on the field, and a team plays with
+  // at most the referee's max_allowed_bots (rules 8.4: a yellow card takes one robot off for
+  // 120 s, a red card for good). A robot that vision lost is gone; beyond the allowed number the
+  // team takes its highest ids off, the keeper last (as Susano's match does when it takes a
+  // robot off for a card, so the robot the AI gives up is the one that leaves).
+  std::vector<TrackedRobot>& ours = world_.ours;
+  const double absent = params_.strategies.robot_absent_after;
+  std::erase_if(ours, [&](const TrackedRobot& r) { return world_.time - r.last_seen > absent; });
+  if (!observation.referee) return;
+  const Referee_TeamInfo& info = observation.own_color == TeamColor::kBlue
+                                     ? observation.referee->blue()
+                                     : observation.referee->yellow();
+  if (!info.has_max_allowed_bots()) return;
+  const std::size_t allowed = info.max_allowed_bots();
+  while (ours.size() > allowed) {
+    // ours is ordered by id: the last robot that is not the keeper, else the keeper.
+    auto leaving = std::find_if(ours.rbegin(), ours.rend(),
+                                [&](const TrackedRobot& r) { return r.id != world_.our_keeper; });
+    if (leaving == ours.rend()) leaving = ours.rbegin();
+    ours.erase(std::next(leaving).base());
+  }
 }
 
 void SusanoAi::execute(const TeamFrame& frame, TeamCommand& command) {

@@ -41,6 +41,9 @@ class SusanoAi : public Controller {
   const Navigator& navigator() const { return navigator_; }
 
  private:
+  /// Drops from world_.ours the robots that are not on the field or beyond the referee's
+  /// max_allowed_bots, so that no strategy plans for them and no command goes to them.
+  void keep_robots_on_field(const Observation& observation);
   void execute(const TeamFrame& frame, TeamCommand& command);
   void annotate(const TeamFrame& frame, TeamCommand& command) const;
 

@@ -86,7 +86,11 @@ PlayCommand DribblePlay::grab(const PlayContext& context, const TrackedBall& bal
   const Vec2 standoff_point = ball.position - (arm + params_.grab_standoff) * d;
   const bool near_wall = wall_distance < params_.wall_clearance;
   if (!area.contains(standoff_point, -(specs.radius + params_.grab_standoff))) {
-    const Vec2 inside = area.clamp_inside(ball.position, params_.wall_clearance);
+    // No room behind the ball: face the nearest wall (or the corner) instead. The direction is
+    // taken to where the ball would have room to be taken from behind, which is defined also
+    // for a ball farther than wall_clearance from the wall.
+    const double room = arm + params_.grab_standoff + specs.radius + params_.grab_standoff;
+    const Vec2 inside = area.clamp_inside(ball.position, room);
     const Vec2 towards_wall = ball.position - inside;
     if (towards_wall.norm() > kMinDirection) d = towards_wall.normalized();
   }
@@ -113,8 +117,10 @@ PlayCommand DribblePlay::grab(const PlayContext& context, const TrackedBall& bal
     command.move.constraints.avoid_ball = false;
     command.move.constraints.max_speed = speed_cap(context, params_.grab_speed);
   } else {
+    // Lining up, the dribbler is off: a robot that still touches the ball would drag it along.
     command.move.target = standoff;
     command.move.constraints.avoid_ball = true;
+    command.dribbler_speed = 0.0;
   }
   return command;
 }
@@ -141,8 +147,12 @@ PlayCommand DribblePlay::carry(const PlayContext& context, const TrackedBall& ba
     const Vec2 out = area.clamp_inside(ball.position, params_.wall_clearance + kWallExtra);
     target = out - arm * unit_vector(heading_);
   } else {
-    // Turn gently towards the final heading on the way (the envelope's bound on an arc).
-    const double turn = angle_difference(orientation, heading_);
+    // Turn gently towards the final heading on the way (the envelope's bound on an arc); a
+    // short way back (a ball taken facing a wall) is carried backwards without turning.
+    const Vec2 to_point = point - ball.position;
+    const bool backwards = to_point.norm() < params_.backward_carry_distance &&
+                           to_point.dot(unit_vector(heading_)) < 0.0;
+    const double turn = backwards ? 0.0 : angle_difference(orientation, heading_);
     const double step = params_.max_turn_rate * dt_;
     heading_ = normalize_angle(heading_ + std::clamp(turn, -step, step));
     target = point - arm * unit_vector(heading_);
@@ -200,6 +210,9 @@ PlayCommand DribblePlay::update(const PlayContext& context, const Vec2& point, d
   // Driving onto it, a ball the tracker stops seeing (it forgets a hidden ball after
   // max_occlusion, while the robot holds it against a wall) is where it was last seen.
   if (phase_ == Phase::kGrab && approaching_ && !ball.visible && seen_) ball = last_seen_;
+  // Letting go, a ball hidden behind the robot (carried backwards, it lies between the robot
+  // and a camera's line of sight) stays where it was left: back away from there.
+  if (phase_ == Phase::kRelease && !ball.visible && seen_) ball = last_seen_;
   if (ball.visible) {
     last_seen_ = ball;
     seen_ = true;
@@ -239,6 +252,22 @@ PlayCommand DribblePlay::update(const PlayContext& context, const Vec2& point, d
       phase_ = Phase::kDone;
       status_ = PlayStatus::kDone;
       return stop_command(context);
+    }
+    if (ball_placed && !approaching_) {
+      // The ball lies on the point (the carry lost it there, or it was let go a little early):
+      // back off from it, dribbler off and around it, rather than take it again.
+      PlayCommand command = grab(context, ball, point);
+      Vec2 away = robot.position - ball.position;
+      if (away.norm() < kMinDirection) away = -unit_vector(robot.orientation);
+      const double arm = specs.center_to_dribbler + ball_radius;
+      command.move.target =
+          ball.position + (arm + params_.release_distance + kReleaseExtra) * away.normalized();
+      command.move.orientation = angle_of(-away);
+      command.move.constraints.avoid_ball = true;
+      command.move.constraints.max_speed = speed_cap(context, params_.release_speed);
+      command.dribbler_speed = 0.0;
+      approaching_ = false;
+      return command;
     }
     // Taken: on the front while driving onto it, and either pressed in or the robot stopped
     // against it (near a wall the vision's offsets leave a centimetre or two of doubt).

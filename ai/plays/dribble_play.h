@@ -44,6 +44,9 @@ struct DribblePlayParams {
   /// [m] a ball closer than this to a wall is first pulled out backwards, without turning,
   /// until it is this far from the walls: a robot needs its radius (0.09) plus room to turn.
   double wall_clearance = 0.25;
+  /// [m] a point this close behind the robot's heading is reached backwards, without the half
+  /// turn with the ball on the dribbler (a ball taken facing a wall is brought back out).
+  double backward_carry_distance = 0.6;
   /// [s] the dribbler stops this long before the robot backs away.
   double release_wait = 0.1;
   double release_speed = 0.3;  // [m/s] backing away

@@ -25,17 +25,21 @@ int set_piece_side(GameSituation s) {
 GameSituation BallInPlay::update(const WorldState& world) {
   const GameSituation s = world.situation;
   const int side = set_piece_side(s);
+  // Judged on detections only: a ball hidden by a robot is moved along with it by the tracker
+  // (their kicker lining up would put it in play), and one not seen for a while is a guess.
+  const bool seen = world.ball.visible && !world.ball.occluded &&
+                    world.time - world.ball.last_seen <= params_.fresh;
   if (s != situation_) {
     situation_ = s;
-    active_ = side != 0 && world.ball.visible;
+    active_ = side != 0 && seen;
     in_play_ = false;
     start_ = world.ball.position;
-  } else if (side != 0 && !active_ && world.ball.visible) {
+  } else if (side != 0 && !active_ && seen) {
     // The ball was not seen when the set piece started: watch it from now.
     active_ = true;
     start_ = world.ball.position;
   }
-  if (active_ && !in_play_ && world.ball.visible) {
+  if (active_ && !in_play_ && seen) {
     const double limit = side > 0 ? params_.ours : params_.theirs;
     if ((world.ball.position - start_).norm() > limit) in_play_ = true;
   }

@@ -17,6 +17,10 @@ struct BallInPlayParams {
   /// [m] after theirs: the rules' 0.05 m plus the tracker's noise and 0.03 m, so that our
   /// robots never close in on a ball that is not yet in play.
   double theirs = 0.09;
+  /// [s] only a ball detected this recently counts (where the tracker has not seen it, it
+  /// carries it along with the robot that hides it, e.g. their kicker lining up: that is no
+  /// kick). 0.1 s: the 35 ms delay of `realistic` and a few missed frames.
+  double fresh = 0.1;
 };
 
 /// Follows the situation and the ball tick by tick.

@@ -309,7 +309,8 @@ TEST(DribblePlay, TakesTheBallFromBehindOrFacingTheCorner) {
   EXPECT_TRUE(c.move.constraints.avoid_ball);
   EXPECT_LT(c.move.target.x(), -s.arm());
   EXPECT_NEAR(c.move.orientation, 0.0, 1e-9);
-  EXPECT_GT(c.dribbler_speed, 0.0);
+  // Lining up, the dribbler is off (it would drag a ball the robot still touches).
+  EXPECT_EQ(c.dribbler_speed, 0.0);
   // In the corner of the carpet: the robot faces into the corner.
   const Rect area = s.world.field.playing_area();
   const double r = s.world.field.ball_radius;

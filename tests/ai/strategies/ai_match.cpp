@@ -1,6 +1,7 @@
 #include "ai_match.h"
 
 #include <array>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -26,6 +27,30 @@ constexpr std::array<std::string_view, 9> kAvoidable = {"ATTACKER_TOO_CLOSE_TO_D
                                                         "ATTACKER_DOUBLE_TOUCHED_BALL",
                                                         "BOT_KICKED_BALL_TOO_FAST"};
 
+/// The robot a foul is against, for the fouls that name one.
+std::optional<std::uint32_t> foul_bot(const GameEvent& e) {
+  if (e.has_defender_too_close_to_kick_point())
+    return e.defender_too_close_to_kick_point().by_bot();
+  if (e.has_bot_interfered_placement()) return e.bot_interfered_placement().by_bot();
+  if (e.has_bot_crash_unique()) return e.bot_crash_unique().violator();
+  if (e.has_bot_too_fast_in_stop()) return e.bot_too_fast_in_stop().by_bot();
+  if (e.has_attacker_too_close_to_defense_area()) {
+    return e.attacker_too_close_to_defense_area().by_bot();
+  }
+  if (e.has_defender_in_defense_area()) return e.defender_in_defense_area().by_bot();
+  if (e.has_attacker_double_touched_ball()) return e.attacker_double_touched_ball().by_bot();
+  if (e.has_bot_kicked_ball_too_fast()) return e.bot_kicked_ball_too_fast().by_bot();
+  return std::nullopt;
+}
+
+/// The tactic `id` runs in `a`, "?" when it has none.
+std::string tactic_of(const Annotations& a, std::uint32_t id) {
+  for (const RobotAnnotation& r : a.robots) {
+    if (r.id == id) return r.tactic;
+  }
+  return "?";
+}
+
 }  // namespace
 
 int RuleReport::avoidable_fouls() const {
@@ -47,6 +72,15 @@ std::string RuleReport::describe() const {
       << placements << " (failed " << placements_failed << "); goals " << goals
       << "; rejected commands " << command_errors << " (" << first_command_error
       << "); unannotated ticks " << unannotated << "/" << ticks;
+  if (!stop_too_close_tactics.empty()) {
+    out << "; too close in STOP:";
+    for (const auto& [k, v] : stop_too_close_tactics) out << " " << k << "=" << v;
+  }
+  for (const std::string& f : failed_placements) out << "; failed placement " << f;
+  if (!foul_tactics.empty()) {
+    out << "; fouls by tactic:";
+    for (const auto& [k, v] : foul_tactics) out << " " << k << "=" << v;
+  }
   return out.str();
 }
 
@@ -60,6 +94,8 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
     if ((team_ == TeamColor::kBlue && c == Referee_Command_BALL_PLACEMENT_BLUE) ||
         (team_ == TeamColor::kYellow && c == Referee_Command_BALL_PLACEMENT_YELLOW)) {
       ++report_.placements;
+      placement_from_ = tick.simulator.ball().position;
+      placement_to_ = Vec2(ref.designated_position().x(), ref.designated_position().y()) / 1000.0;
     }
   }
   ++report_.ticks;
@@ -82,10 +118,19 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
       ++report_.placements_succeeded;
     } else if (e.type() == GameEvent::PLACEMENT_FAILED) {
       ++report_.placements_failed;
+      std::ostringstream f;
+      f.precision(3);
+      f << "from (" << placement_from_.x() << ", " << placement_from_.y() << ") to ("
+        << placement_to_.x() << ", " << placement_to_.y() << "), "
+        << e.placement_failed().remaining_distance() << " m left";
+      report_.failed_placements.push_back(f.str());
     } else if (e.type() == GameEvent::GOAL) {
       ++report_.goals;
     } else {
       ++report_.fouls[type];
+      if (const std::optional<std::uint32_t> bot = foul_bot(e)) {
+        ++report_.foul_tactics[type + " " + tactic_of(a, *bot)];
+      }
     }
   }
   if (tick.time - command_since_ < kGrace) return;
@@ -104,7 +149,10 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
       report_.worst_stop_distance = std::min(report_.worst_stop_distance, side);
       report_.worst_stop_speed = std::max(report_.worst_stop_speed, speed);
       if (speed > kStopMaxSpeed) fast = true;
-      if (side < kStopBallDistance - kDistanceTolerance) close = true;
+      if (side < kStopBallDistance - kDistanceTolerance) {
+        if (!close) ++report_.stop_too_close_tactics[tactic_of(a, r.id.id)];
+        close = true;
+      }
     }
   }
   report_.halt_moving += moving;

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/ids.h"
 #include "sim/match.h"
@@ -33,6 +34,12 @@ struct RuleReport {
   int unannotated = 0;         // ticks without a strategy, a possession or a robot's tactic/play
   int robots_unannotated = 0;  // ticks with fewer robot annotations than robots on the field
   std::string first_command_error;
+  /// Where the STOP and foul counts come from: "tactic" -> ticks a robot running it stood too
+  /// close in STOP, and "FOUL_TYPE tactic" -> fouls by a robot running it (diagnostics).
+  std::map<std::string, int> stop_too_close_tactics;
+  std::map<std::string, int> foul_tactics;
+  /// Each failed placement of the team: "from (x, y) to (x, y), d m left" [m] (diagnostics).
+  std::vector<std::string> failed_placements;
   /// The fouls of the types the issue asks to avoid (STOP and free-kick distances and speed,
   /// defense areas, unique crashes).
   int avoidable_fouls() const;
@@ -54,7 +61,9 @@ class RuleObserver : public sim::MatchObserver {
   double radius_;
   RuleReport report_;
   std::uint32_t last_command_ = 0;
-  double command_since_ = 0.0;  // [s]
+  double command_since_ = 0.0;          // [s]
+  Vec2 placement_from_ = Vec2::Zero();  // [m] the ball when our placement was commanded
+  Vec2 placement_to_ = Vec2::Zero();    // [m] its designated position
   bool started_ = false;
 };
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "ai/susano_ai.h"
@@ -95,6 +96,35 @@ TEST(WholeMatch, AiAgainstChaserDivisionA) {
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
   expect_legal(p.blue, 5);
   expect_places(p.blue);
+}
+
+/// A survey over many seeds, run by hand, not in CI: SUSANO_SURVEY="A chaser 1 10" plays
+/// Division A ai vs chaser at seeds 1-10 and prints each match's report and the totals.
+TEST(WholeMatch, SurveyOverSeeds) {
+  const char* spec = std::getenv("SUSANO_SURVEY");
+  if (spec == nullptr) GTEST_SKIP() << "set SUSANO_SURVEY=\"<A|B> <opponent> <first> <last>\"";
+  char division = 'B';
+  char opponent[32] = {};
+  unsigned long long first = 1, last = 10;
+  ASSERT_EQ(std::sscanf(spec, "%c %31s %llu %llu", &division, opponent, &first, &last), 4);
+  int fouls = 0, close = 0, fast = 0, halt = 0, placements = 0, placed = 0, errors = 0;
+  for (unsigned long long seed = first; seed <= last; ++seed) {
+    const Played p = play(division == 'A' ? Division::kA : Division::kB, opponent, seed);
+    for (const RuleReport* r : {&p.blue, &p.yellow}) {
+      if (r == &p.yellow && std::string_view(opponent) != "ai") continue;
+      fouls += r->avoidable_fouls();
+      close += r->stop_too_close;
+      fast += r->stop_too_fast;
+      halt += r->halt_moving;
+      placements += r->placements;
+      placed += r->placements_succeeded;
+    }
+    errors += p.blue.command_errors;  // both teams' rejected commands
+  }
+  std::printf(
+      "SURVEY %s: avoidable fouls %d, stop too close %d, too fast %d, halt moving %d ticks; "
+      "placements %d/%d; rejected commands %d\n",
+      spec, fouls, close, fast, halt, placed, placements, errors);
 }
 
 /// The AI, counting the heap allocations of its ticks after the first `warm_up` ticks.
