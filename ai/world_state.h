@@ -57,6 +57,9 @@ struct WorldState {
   std::uint32_t our_keeper = 0;
   std::uint32_t their_keeper = 0;
   std::optional<Vec2> designated_position;  // [m] team frame, during ball placement
+  /// The referee's next command is our free kick (then robots need only 0.05 m from a placed
+  /// ball instead of 0.5 m, rules 5.2).
+  bool our_free_kick_next = false;
 
   /// Our goal centre (-x) and the opponent's (+x).
   Vec2 own_goal() const { return field.goal_center(-1); }

@@ -27,6 +27,10 @@ constexpr double kLineUpDistance = 0.04;
 constexpr double kGrabHysteresis = 2.0;
 /// [m] a ball pulled away from a wall is aimed this far beyond wall_clearance.
 constexpr double kWallExtra = 0.05;
+/// [rad] with no room behind the ball, the approach direction turns in these steps ...
+constexpr double kApproachStep = 0.26;
+/// ... at most this many (a right angle) before the robot faces the wall instead.
+constexpr int kApproachSteps = 6;
 /// [m] the robot backs away this far beyond release_distance (it stops short by its arrival
 /// tolerance and the vision's noise).
 constexpr double kReleaseExtra = 0.03;
@@ -83,9 +87,38 @@ PlayCommand DribblePlay::grab(const PlayContext& context, const TrackedBall& bal
   if (d.norm() < params_.placed_tolerance) d = ball.position - robot.position;
   if (d.norm() < kMinDirection) d = unit_vector(robot.orientation);
   d.normalize();
-  const Vec2 standoff_point = ball.position - (arm + params_.grab_standoff) * d;
   const bool near_wall = wall_distance < params_.wall_clearance;
-  if (!area.contains(standoff_point, -(specs.radius + params_.grab_standoff))) {
+  // Room to line up behind the ball in direction `dir`: inside the walls and clear of both
+  // goals (a ball behind the goal line next to a goal).
+  const double clearance = specs.radius + params_.grab_standoff;
+  const auto room_behind = [&](const Vec2& dir) {
+    const Vec2 standoff_point = ball.position - (arm + params_.grab_standoff) * dir;
+    if (!area.contains(standoff_point, -clearance)) return false;
+    for (int side : {-1, 1}) {
+      if (field.goal(side).signed_distance(standoff_point) - field.goal_wall_thickness <
+          clearance) {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (!room_behind(d)) {
+    // The nearest direction with room, turning away from the point by up to a right angle
+    // (the carry turns towards the point on the way).
+    for (int k = 1; k <= kApproachSteps; ++k) {
+      const Vec2 left = rotate(d, k * kApproachStep);
+      const Vec2 right = rotate(d, -k * kApproachStep);
+      if (room_behind(left)) {
+        d = left;
+        break;
+      }
+      if (room_behind(right)) {
+        d = right;
+        break;
+      }
+    }
+  }
+  if (!room_behind(d)) {
     // No room behind the ball: face the nearest wall (or the corner) instead. The direction is
     // taken to where the ball would have room to be taken from behind, which is defined also
     // for a ball farther than wall_clearance from the wall.

@@ -13,6 +13,10 @@ constexpr double kTrapExitFraction = 0.7;
 constexpr double kPlacementNear = 0.05;
 /// [m] a placer waits this much beyond the rules' 0.5 m from the ball (control errors).
 constexpr double kParkMargin = 0.1;
+/// [rad] a waiting spot beyond the walls or in a goal turns round the ball in these steps, at
+/// most this many (half a turn).
+constexpr double kParkStep = 0.26;
+constexpr int kParkSteps = 12;
 
 bool same_decision(const HeldKick& held, const KickChoice& c, double tolerance) {
   return held.valid && held.tactic == c.tactic && held.goal.chip == c.goal.chip &&
@@ -125,15 +129,37 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
   }
   r.command = s.dribble.update(pc, point, orientation);
   if (s.dribble.status() == PlayStatus::kDone) {
-    // Placed: wait 0.5 m from the ball, which the referee asks of every robot unless our free
-    // kick follows (rules 5.2; the AI does not read the referee's next command).
+    // Placed: the play has backed off 0.15 m, enough when our free kick follows (0.05 m, rules
+    // 5.2); otherwise wait 0.5 m from the ball, as the referee asks of every robot, at a spot
+    // inside the walls and clear of the goals (a ball placed at a corner or a goal line).
     s.placed = true;
-    const Vec2 away = robot.position - context.world.ball.position;
-    const double n = away.norm();
-    const Vec2 dir = n > kPlacementNear ? Vec2(away / n) : Vec2(-1.0, 0.0);
-    s.park =
-        context.world.ball.position +
-        (context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin) * dir;
+    const WorldState& world = context.world;
+    const Vec2 ball = world.ball.position;
+    if (world.our_free_kick_next) {
+      s.park = robot.position;
+    } else {
+      const Vec2 away = robot.position - ball;
+      const double n = away.norm();
+      const Vec2 dir = n > kPlacementNear ? Vec2(away / n) : Vec2(-1.0, 0.0);
+      const double distance =
+          context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin;
+      const double room = context.params.robot.radius + kParkMargin;
+      const Rect area = world.field.playing_area();
+      const auto free = [&](const Vec2& p) {
+        return area.contains(p, -room) && world.field.goal(-1).signed_distance(p) > room &&
+               world.field.goal(1).signed_distance(p) > room;
+      };
+      s.park = ball + distance * dir;
+      for (int k = 1; k <= kParkSteps && !free(s.park); ++k) {
+        for (const double sign : {1.0, -1.0}) {
+          const Vec2 p = ball + distance * rotate(dir, sign * k * kParkStep);
+          if (free(p)) {
+            s.park = p;
+            break;
+          }
+        }
+      }
+    }
   } else if (s.dribble.status() == PlayStatus::kFailed) {
     s.dribble.reset();
   }

@@ -70,6 +70,9 @@ void Tracker::read_referee(const Observation& observation) {
   const bool blue = observation.own_color == TeamColor::kBlue;
   world_.our_keeper = (blue ? referee.blue() : referee.yellow()).goalkeeper();
   world_.their_keeper = (blue ? referee.yellow() : referee.blue()).goalkeeper();
+  world_.our_free_kick_next = referee.has_next_command() &&
+                              referee.next_command() == (blue ? Referee_Command_DIRECT_FREE_BLUE
+                                                              : Referee_Command_DIRECT_FREE_YELLOW);
   if (const std::optional<Eigen::Vector2d> target = referee_.designated_position()) {
     world_.designated_position = frame_.to_team(*target);
   } else {
