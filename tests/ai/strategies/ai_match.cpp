@@ -108,7 +108,12 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
   if (a.strategy.empty() || a.possession.empty() || !tactics) ++report_.unannotated;
   // A robot the tracker has not seen yet (the first ticks, one back from a card) has no plan.
   if (static_cast<int>(a.robots.size()) < on_field) ++report_.robots_unannotated;
+  // The simulator names the robot's team ("command for yellow robot 5: ..."); errors that name
+  // no robot count for both teams.
+  const std::string_view own = team_ == TeamColor::kBlue ? "for blue " : "for yellow ";
+  const std::string_view other = team_ == TeamColor::kBlue ? "for yellow " : "for blue ";
   for (const std::string& e : tick.command_errors) {
+    if (e.find(other) != std::string::npos && e.find(own) == std::string::npos) continue;
     if (report_.command_errors++ == 0) report_.first_command_error = e;
   }
   for (const GameEvent& e : tick.game_events) {

@@ -29,7 +29,7 @@ struct RuleReport {
   int placements_succeeded = 0;      // PLACEMENT_SUCCEEDED by the team
   int placements_failed = 0;         // PLACEMENT_FAILED by the team
   int goals = 0;                     // goals scored by the team
-  int command_errors = 0;            // commands of any team the simulator rejected
+  int command_errors = 0;            // commands of the team the simulator rejected
   int ticks = 0;                     // ticks watched
   int unannotated = 0;         // ticks without a strategy, a possession or a robot's tactic/play
   int robots_unannotated = 0;  // ticks with fewer robot annotations than robots on the field

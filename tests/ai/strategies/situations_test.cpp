@@ -256,19 +256,61 @@ TEST_P(Situations, DISABLED_OurPenaltyIsShotAtTheGoal) {
 }
 
 TEST_P(Situations, OurPlacementBringsTheBallWithinTolerance) {
+  // In the field, over the touch line by the wall, behind the goal line beside their goal, and
+  // in a corner: the cases that used to time out (docs/ai.md).
+  struct Case {
+    Vec2 ball;
+    Vec2 target;
+  };
+  const Case cases[] = {{Vec2(-1.0, -1.5), Vec2(-0.3, 1.2)},
+                        {Vec2(2.95, -3.02), Vec2(2.94, -2.8)},
+                        {Vec2(4.55, 0.694), Vec2(4.3, 2.8)},
+                        {Vec2(-4.57, -0.742), Vec2(-3.5, -2.8)},
+                        {Vec2(-4.7, -3.2), Vec2(-4.3, -2.8)}};
+  for (const Case& c : cases) {
+    Harness h(GetParam(), "still");
+    h.place_ball(c.ball.x(), c.ball.y());
+    h.run(3.0);
+    h.command(Referee_Command_BALL_PLACEMENT_BLUE, c.target);
+    // The referee's 30 s (rules 5.2).
+    for (int i = 0;
+         i < static_cast<int>(30.0 / kTick) && h.rules.report().placements_succeeded == 0 &&
+         h.rules.report().placements_failed == 0;
+         ++i) {
+      h.match.tick();
+    }
+    const RuleReport& r = h.rules.report();
+    EXPECT_EQ(r.placements_succeeded, 1) << c.ball.transpose() << ": " << r.describe();
+    EXPECT_LE((h.ball() - c.target).norm(), 0.15) << c.ball.transpose() << ": " << r.describe();
+    EXPECT_EQ(h.fouls(), 0) << r.describe();
+  }
+}
+
+TEST_P(Situations, TheirPlacementKeepsOffTheLineFromBallToTarget) {
   Harness h(GetParam(), "still");
-  h.place_ball(-1.0, -1.5);
-  h.run(3.0);
-  const Vec2 target(0.5, 1.0);
-  h.command(Referee_Command_BALL_PLACEMENT_BLUE, target);
-  h.run(25.0);
-  const RuleReport& r = h.rules.report();
-  // Known gap (docs/ai.md): the dribble play's last approach leaves the ball about 0.2 m short
-  // of the point in this lock-step run, so the referee's 0.15 m is not reached here; what is
-  // reliable is the carry over the 2.9 m to within 0.3 m, without interference or fouls.
-  EXPECT_LT((h.ball() - target).norm(), 0.3) << r.describe();
-  EXPECT_EQ(r.placements_failed, 0) << r.describe();
-  EXPECT_EQ(h.fouls(), 0) << r.describe();
+  // The ball in front of our defenders, the target beside our defense area: the line from one
+  // to the other runs past the robots of the STOP formation.
+  h.place_ball(-2.0, 0.0);
+  h.run(4.0);
+  const Vec2 target(-3.0, 1.5);
+  const double r = AiParams{}.robot.radius;
+  int inside = 0;  // robots of ours in the corridor when the placement starts
+  for (const sim::RobotState& robot : h.match.simulator().robots()) {
+    if (robot.id.team != TeamColor::kBlue) continue;
+    inside += Segment{h.ball(), target}.distance_to(robot.position) - r < 0.5;
+  }
+  EXPECT_GT(inside, 0);
+  h.command(Referee_Command_BALL_PLACEMENT_YELLOW, target);
+  h.run(kGrace);
+  // Rules 8.4.3: 0.5 m from the line between ball and target (the referee's tolerance aside).
+  double closest = 1e9;
+  h.run_checking(4.0, [&](const sim::RobotState& robot) {
+    const double side = Segment{h.ball(), target}.distance_to(robot.position) - r;
+    closest = std::min(closest, side);
+    EXPECT_GE(side, 0.5 - 0.02) << robot.id.id;
+  });
+  std::printf("closest robot side to the placement line: %.3f m\n", closest);
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Situations, ::testing::Values(1u, 2u, 3u));

@@ -118,8 +118,8 @@ TEST(WholeMatch, SurveyOverSeeds) {
       halt += r->halt_moving;
       placements += r->placements;
       placed += r->placements_succeeded;
+      errors += r->command_errors;
     }
-    errors += p.blue.command_errors;  // both teams' rejected commands
   }
   std::printf(
       "SURVEY %s: avoidable fouls %d, stop too close %d, too fast %d, halt moving %d ticks; "
