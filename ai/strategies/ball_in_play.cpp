@@ -29,19 +29,37 @@ GameSituation BallInPlay::update(const WorldState& world) {
   // (their kicker lining up would put it in play), and one not seen for a while is a guess.
   const bool seen = world.ball.visible && !world.ball.occluded &&
                     world.time - world.ball.last_seen <= params_.fresh;
+  // A ball at rest where the set piece is taken; one seen moving is no anchor (a false ball, or
+  // the kick itself when the ball was hidden at the start).
+  const bool resting = seen && world.ball.velocity.norm() < params_.anchor_speed;
   if (s != situation_) {
     situation_ = s;
-    active_ = side != 0 && seen;
+    active_ = side != 0 && resting;
     in_play_ = false;
     start_ = world.ball.position;
+    anchor_ticks_ = 0;
+  } else if (side != 0 && !active_ && resting) {
+    // The ball was not seen when the set piece started: watch it from where it is seen at rest
+    // anchor_ticks times in a row (a single sighting may be a false ball far from the real one).
+    if (anchor_ticks_ == 0 || (world.ball.position - start_).norm() > params_.anchor_tolerance) {
+      start_ = world.ball.position;
+      anchor_ticks_ = 0;
+    }
+    if (++anchor_ticks_ >= params_.anchor_ticks) active_ = true;
+    return s;
   } else if (side != 0 && !active_ && seen) {
-    // The ball was not seen when the set piece started: watch it from now.
-    active_ = true;
-    start_ = world.ball.position;
+    anchor_ticks_ = 0;
   }
   if (active_ && !in_play_ && seen) {
     const double limit = side > 0 ? params_.ours : params_.theirs;
-    if ((world.ball.position - start_).norm() > limit) in_play_ = true;
+    const double moved = (world.ball.position - start_).norm();
+    if (resting && moved > params_.max_resting_jump) {
+      // At rest far from where it was watched: that was not the ball (a false ball the
+      // cameras saw for a few frames); a kicked ball is seen moving before it comes to rest.
+      start_ = world.ball.position;
+    } else if (moved > limit) {
+      in_play_ = true;
+    }
   }
   return in_play_ ? GameSituation::kRunning : s;
 }

@@ -21,6 +21,16 @@ struct BallInPlayParams {
   /// carries it along with the robot that hides it, e.g. their kicker lining up: that is no
   /// kick). 0.1 s: the 35 ms delay of `realistic` and a few missed frames.
   double fresh = 0.1;
+  /// [m/s] the ball is watched from where it lies slower than this (at rest, with the tracker's
+  /// noise); ...
+  double anchor_speed = 0.3;
+  /// ... and, when it was not seen as the set piece started, once it has been seen there
+  /// anchor_ticks times in a row within anchor_tolerance [m].
+  int anchor_ticks = 3;
+  double anchor_tolerance = 0.03;
+  /// [m] a ball seen at rest farther than this from where it was watched was never there: it is
+  /// watched from its new place (a kick moves it faster than anchor_speed first).
+  double max_resting_jump = 0.5;
 };
 
 /// Follows the situation and the ball tick by tick.
@@ -38,6 +48,7 @@ class BallInPlay {
   bool active_ = false;   // a set piece is being watched
   bool in_play_ = false;  // its ball moved
   Vec2 start_ = Vec2::Zero();
+  int anchor_ticks_ = 0;  // sightings in a row at rest near start_ (not yet active_)
 };
 
 }  // namespace susano::ai
