@@ -4,6 +4,13 @@
 
 namespace susano::ai {
 
+namespace {
+/// [m] kept from their placement's corridor beyond the rules' 0.5 m (and the navigation's
+/// margin): the ball moves up to about 1 m/s while it is placed, 0.15 m in the 0.1 s a robot
+/// needs to react and brake.
+constexpr double kPlacementCorridorMargin = 0.15;
+}  // namespace
+
 void FormationStrategy::plan(StrategyContext& context, TeamPlan& plan) {
   const WorldState& world = context.world;
   for (const TrackedRobot& r : world.ours) {
@@ -22,6 +29,16 @@ void FormationStrategy::plan(StrategyContext& context, TeamPlan& plan) {
   table_.clear();
   add_formation_roles(table_, context, anchor, field_robot_count(context), shape, 0);
   table_.solve(context);
+  if (anchor_ == FormationAnchor::kPlacementPosition && world.designated_position) {
+    // Their placement moves the ball, and the corridor from it to the target sweeps over robots
+    // that stood just outside it; a robot more than 2 s inside is booked (rules 8.4.3). Keeping
+    // farther off gives the robots the time to get out of its way at the set pieces' speed.
+    plan_formation(context, table_, plan,
+                   KeepOffSegment{Segment{world.ball.position, *world.designated_position},
+                                  context.params.rules.placement_corridor_distance +
+                                      kPlacementCorridorMargin});
+    return;
+  }
   plan_formation(context, table_, plan);
 }
 
