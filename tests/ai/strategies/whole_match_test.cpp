@@ -52,22 +52,38 @@ Played play(Division division, const char* opponent, std::uint64_t seed) {
   return p;
 }
 
-/// Measured at these seeds (docs/ai.md, README): the trace's STOP and HALT checks are clean;
-/// the referee books a few avoidable fouls in the busier matches (a kick play's push before its
-/// strike counted as a first touch, crashes, interference at their placement, a shot over
-/// 6.5 m/s), so the bound is what the AI reliably achieves, not zero.
+/// The fouls issue 11 asks the AI to avoid: STOP speed and distance, free-kick distance,
+/// defense areas, unique crashes and placement interference.
+int rule_fouls(const RuleReport& r) {
+  int n = 0;
+  for (const char* t :
+       {"BOT_TOO_FAST_IN_STOP", "DEFENDER_TOO_CLOSE_TO_KICK_POINT",
+        "ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA", "DEFENDER_IN_DEFENSE_AREA",
+        "ATTACKER_TOUCHED_BALL_IN_DEFENSE_AREA", "BOT_CRASH_UNIQUE", "BOT_INTERFERED_PLACEMENT"}) {
+    const auto it = r.fouls.find(t);
+    if (it != r.fouls.end()) n += it->second;
+  }
+  return n;
+}
+
+/// Measured at these seeds (docs/ai.md): none of the rules' fouls, no rejected command, the
+/// trace's STOP and HALT checks clean but for `max_stop_too_close` ticks. The other avoidable
+/// fouls (a kick play's push before its strike counted as a first touch, a clearance over
+/// 6.5 m/s) belong to the kickers and are bounded by `max_avoidable_fouls`.
 void expect_legal(const RuleReport& r, int max_avoidable_fouls, int max_stop_too_close = 0) {
+  EXPECT_EQ(rule_fouls(r), 0) << r.describe();
   EXPECT_LE(r.avoidable_fouls(), max_avoidable_fouls) << r.describe();
   EXPECT_EQ(r.halt_moving, 0) << r.describe();
   EXPECT_EQ(r.stop_too_fast, 0) << r.describe();
   EXPECT_LE(r.stop_too_close, max_stop_too_close) << r.describe();
+  EXPECT_EQ(r.command_errors, 0) << r.describe();
   EXPECT_EQ(r.unannotated, 0) << r.describe();
 }
 
-/// The AI placed at least half of its placements itself (measured: 54-69%).
+/// The AI placed at least 90 % of its placements itself (issue 11).
 void expect_places(const RuleReport& r) {
   ASSERT_GT(r.placements, 0) << r.describe();
-  EXPECT_GE(2 * r.placements_succeeded, r.placements) << r.describe();
+  EXPECT_GE(10 * r.placements_succeeded, 9 * r.placements) << r.describe();
 }
 
 TEST(WholeMatch, AiAgainstIdleDivisionB) {
@@ -80,13 +96,11 @@ TEST(WholeMatch, AiAgainstIdleDivisionB) {
 TEST(WholeMatch, AiAgainstAiDivisionB) {
   const Played p = play(Division::kB, "ai", 2);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
-  // Known gap (issue 11 note): since the latest plays and tracker were merged, this match books
-  // 7 DEFENDER_TOO_CLOSE_TO_KICK_POINT on yellow and blue stands 20 ticks closer than 0.5 m to
-  // the ball in STOP (closest 0.17 m). The bounds hold the present state until that is fixed.
-  constexpr int kKnownAvoidableFouls = 8;
-  constexpr int kKnownStopTooCloseTicks = 30;
-  expect_legal(p.blue, kKnownAvoidableFouls, kKnownStopTooCloseTicks);
-  expect_legal(p.yellow, kKnownAvoidableFouls, kKnownStopTooCloseTicks);
+  // Known gap (docs/ai.md): a formation robot can stand closer than 0.5 m to a ball that rolls
+  // on into it after STOP (measured 15 ticks, closest 0.34 m; the referee books no foul for it).
+  constexpr int kKnownStopTooCloseTicks = 20;
+  expect_legal(p.blue, 1, kKnownStopTooCloseTicks);
+  expect_legal(p.yellow, 1, kKnownStopTooCloseTicks);
   expect_places(p.blue);
   expect_places(p.yellow);
 }
@@ -94,7 +108,7 @@ TEST(WholeMatch, AiAgainstAiDivisionB) {
 TEST(WholeMatch, AiAgainstChaserDivisionA) {
   const Played p = play(Division::kA, "chaser", 3);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
-  expect_legal(p.blue, 5);
+  expect_legal(p.blue, 2);
   expect_places(p.blue);
 }
 
