@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "ai/susano_ai.h"
@@ -51,22 +52,38 @@ Played play(Division division, const char* opponent, std::uint64_t seed) {
   return p;
 }
 
-/// Measured at these seeds (docs/ai.md, README): the trace's STOP and HALT checks are clean;
-/// the referee books a few avoidable fouls in the busier matches (a kick play's push before its
-/// strike counted as a first touch, crashes, interference at their placement, a shot over
-/// 6.5 m/s), so the bound is what the AI reliably achieves, not zero.
+/// The fouls issue 11 asks the AI to avoid: STOP speed and distance, free-kick distance,
+/// defense areas, unique crashes and placement interference.
+int rule_fouls(const RuleReport& r) {
+  int n = 0;
+  for (const char* t :
+       {"BOT_TOO_FAST_IN_STOP", "DEFENDER_TOO_CLOSE_TO_KICK_POINT",
+        "ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA", "DEFENDER_IN_DEFENSE_AREA",
+        "ATTACKER_TOUCHED_BALL_IN_DEFENSE_AREA", "BOT_CRASH_UNIQUE", "BOT_INTERFERED_PLACEMENT"}) {
+    const auto it = r.fouls.find(t);
+    if (it != r.fouls.end()) n += it->second;
+  }
+  return n;
+}
+
+/// Measured at these seeds (docs/ai.md): none of the rules' fouls, no rejected command, the
+/// trace's STOP and HALT checks clean but for `max_stop_too_close` ticks. The other avoidable
+/// fouls (a kick play's push before its strike counted as a first touch, a clearance over
+/// 6.5 m/s) belong to the kickers and are bounded by `max_avoidable_fouls`.
 void expect_legal(const RuleReport& r, int max_avoidable_fouls, int max_stop_too_close = 0) {
+  EXPECT_EQ(rule_fouls(r), 0) << r.describe();
   EXPECT_LE(r.avoidable_fouls(), max_avoidable_fouls) << r.describe();
   EXPECT_EQ(r.halt_moving, 0) << r.describe();
   EXPECT_EQ(r.stop_too_fast, 0) << r.describe();
   EXPECT_LE(r.stop_too_close, max_stop_too_close) << r.describe();
+  EXPECT_EQ(r.command_errors, 0) << r.describe();
   EXPECT_EQ(r.unannotated, 0) << r.describe();
 }
 
-/// The AI placed at least half of its placements itself (measured: 54-69%).
-void expect_places(const RuleReport& r) {
+/// The AI placed at least `percent` of its placements itself (issue 11: 90 %).
+void expect_places(const RuleReport& r, int percent = 90) {
   ASSERT_GT(r.placements, 0) << r.describe();
-  EXPECT_GE(2 * r.placements_succeeded, r.placements) << r.describe();
+  EXPECT_GE(100 * r.placements_succeeded, percent * r.placements) << r.describe();
 }
 
 TEST(WholeMatch, AiAgainstIdleDivisionB) {
@@ -85,22 +102,52 @@ TEST(WholeMatch, AiAgainstIdleDivisionB) {
 TEST(WholeMatch, AiAgainstAiDivisionB) {
   const Played p = play(Division::kB, "ai", 2);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
-  // Known gap (issue 11 note): since the latest plays and tracker were merged, this match books
-  // 7 DEFENDER_TOO_CLOSE_TO_KICK_POINT on yellow and blue stands 20 ticks closer than 0.5 m to
-  // the ball in STOP (closest 0.17 m). The bounds hold the present state until that is fixed.
-  constexpr int kKnownAvoidableFouls = 8;
-  constexpr int kKnownStopTooCloseTicks = 30;
-  expect_legal(p.blue, kKnownAvoidableFouls, kKnownStopTooCloseTicks);
-  expect_legal(p.yellow, kKnownAvoidableFouls, kKnownStopTooCloseTicks);
-  expect_places(p.blue);
-  expect_places(p.yellow);
+  // Known gaps (docs/ai.md): a formation robot can stand closer than 0.5 m to a ball that rolls
+  // on into it after STOP (measured 0-15 ticks at this seed; the referee books no foul for it),
+  // and balls behind our goal line beside or behind the goal are not fetched (measured 7 of 9
+  // and 7 of 10 placed; 91 % over seeds 1-5).
+  constexpr int kKnownStopTooCloseTicks = 20;
+  constexpr int kKnownPlacementPercent = 70;
+  expect_legal(p.blue, 1, kKnownStopTooCloseTicks);
+  expect_legal(p.yellow, 1, kKnownStopTooCloseTicks);
+  expect_places(p.blue, kKnownPlacementPercent);
+  expect_places(p.yellow, kKnownPlacementPercent);
 }
 
 TEST(WholeMatch, AiAgainstChaserDivisionA) {
   const Played p = play(Division::kA, "chaser", 3);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
-  expect_legal(p.blue, 5);
+  expect_legal(p.blue, 2);
   expect_places(p.blue);
+}
+
+/// A survey over many seeds, run by hand, not in CI: SUSANO_SURVEY="A chaser 1 10" plays
+/// Division A ai vs chaser at seeds 1-10 and prints each match's report and the totals.
+TEST(WholeMatch, SurveyOverSeeds) {
+  const char* spec = std::getenv("SUSANO_SURVEY");
+  if (spec == nullptr) GTEST_SKIP() << "set SUSANO_SURVEY=\"<A|B> <opponent> <first> <last>\"";
+  char division = 'B';
+  char opponent[32] = {};
+  unsigned long long first = 1, last = 10;
+  ASSERT_EQ(std::sscanf(spec, "%c %31s %llu %llu", &division, opponent, &first, &last), 4);
+  int fouls = 0, close = 0, fast = 0, halt = 0, placements = 0, placed = 0, errors = 0;
+  for (unsigned long long seed = first; seed <= last; ++seed) {
+    const Played p = play(division == 'A' ? Division::kA : Division::kB, opponent, seed);
+    for (const RuleReport* r : {&p.blue, &p.yellow}) {
+      if (r == &p.yellow && std::string_view(opponent) != "ai") continue;
+      fouls += r->avoidable_fouls();
+      close += r->stop_too_close;
+      fast += r->stop_too_fast;
+      halt += r->halt_moving;
+      placements += r->placements;
+      placed += r->placements_succeeded;
+      errors += r->command_errors;
+    }
+  }
+  std::printf(
+      "SURVEY %s: avoidable fouls %d, stop too close %d, too fast %d, halt moving %d ticks; "
+      "placements %d/%d; rejected commands %d\n",
+      spec, fouls, close, fast, halt, placed, placements, errors);
 }
 
 /// The AI, counting the heap allocations of its ticks after the first `warm_up` ticks.
