@@ -42,6 +42,11 @@ struct MotionConstraints {
   std::optional<double> ball_distance;
   /// Do not touch the ball on the way (a moving obstacle of the ball's size).
   bool avoid_ball = false;
+  /// The robot plays the ball (a kick's approach and strike): opponents next to the ball are
+  /// kept at touching distance only, without margin or growth, so that an opponent standing by
+  /// the ball does not keep the robot from it. A slow contact is no crash (rules 8.4.2 judge
+  /// the crash by the robots' speed).
+  bool contest_ball = false;
   /// [m/s] the speed the rules allow: 1.5 in STOP (rules 5.1.1). The navigation keeps below it
   /// by its speed_cap_margin.
   std::optional<double> max_speed;

@@ -115,9 +115,21 @@ void Navigator::build_obstacles(std::uint32_t self, const MotionConstraints& c) 
                                         clearance, p.our_motion_horizon, 0.0, grid));
     }
   }
-  for (int i = 0; i < theirs_.size(); ++i) obstacles_.add_from(theirs_, i);
   const TrackedBall& ball = w.ball;
   const Vec2 ball_now = ball.position + ball.velocity * lead;
+  // theirs_ holds one obstacle per opponent, in the order of w.theirs.
+  const bool contest = c.contest_ball && theirs_.size() == static_cast<int>(w.theirs.size());
+  for (int i = 0; i < theirs_.size(); ++i) {
+    const TrackedRobot& o = w.theirs[static_cast<std::size_t>(i)];
+    if (contest && (o.position - ball.position).norm() < p.contest_radius) {
+      const Vec2 v = moving_velocity(o.velocity);
+      obstacles_.add(make_moving_circle(ObstacleSource::kTheirRobot, o.id, o.position + v * lead, v,
+                                        r + w.field.max_robot_radius, p.their_motion_horizon, 0.0,
+                                        grid));
+    } else {
+      obstacles_.add_from(theirs_, i);
+    }
+  }
   if (c.ball_distance) {
     obstacles_.add(make_moving_circle(ObstacleSource::kBallZone, 0, ball_now, ball.velocity,
                                       *c.ball_distance + r + p.rule_margin, p.ball_motion_horizon,

@@ -26,6 +26,10 @@ struct ObstacleParams {
   double their_motion_horizon = 0.5;
   /// [m/s] ... and its place grows this uncertain per second ahead.
   double their_radius_growth = 0.1;
+  /// [m] with MotionConstraints::contest_ball, an opponent whose centre is this close to the
+  /// ball is kept at touching distance only (about a robot's width between it and the ball:
+  /// the opponents that stand where our robot has to go to play it; Susano's choice).
+  double contest_radius = 0.4;
   /// [m/s] a robot slower than this (by the tracker) is predicted to stand: a standing robot's
   /// tracked velocity is noise (a few cm/s), which would move its predicted place from tick to
   /// tick and with it the planner's choice.

@@ -97,6 +97,7 @@ PlayCommand KickPlay::update(const PlayContext& context, const KickGoal& goal) {
   PlayCommand command;
   command.play = goal.shot ? kShotName : kPassName;
   command.move.constraints = context.constraints;
+  command.move.constraints.contest_ball = true;
   command.move.target = robot.position;
   command.move.orientation = robot.orientation;
 
