@@ -11,9 +11,10 @@
 #include "detection_world.h"
 #include "sim/camera.h"
 #include "sim/packet_buffer.h"
+#include "sim/realism.h"
 #include "sim/simulator.h"
 #include "sim/vision.h"
-#include "sim/realism.h"
+#include "sim_teleports.h"
 
 namespace susano::ai::testing {
 
@@ -44,24 +45,9 @@ class Lockstep {
   const RobotSpecs& specs() const { return config_.specs(TeamColor::kBlue); }
 
   void place_robot(TeamColor team, std::uint32_t id, const Vec2& p, double orientation) {
-    sim::RobotTeleport t;
-    t.id = {team, id};
-    t.x = p.x();
-    t.y = p.y();
-    t.orientation = orientation;
-    t.present = true;
-    ASSERT_FALSE(sim_.teleport_robot(t).has_value());
+    ASSERT_FALSE(sim_.teleport_robot(robot_at({team, id}, p, orientation)).has_value());
   }
-  void place_ball(const Vec2& p) {
-    sim::BallTeleport t;
-    t.x = p.x();
-    t.y = p.y();
-    t.z = 0.0;
-    t.vx = 0.0;
-    t.vy = 0.0;
-    t.vz = 0.0;
-    ASSERT_FALSE(sim_.teleport_ball(t).has_value());
-  }
+  void place_ball(const Vec2& p) { ASSERT_FALSE(sim_.teleport_ball(ball_at(p)).has_value()); }
 
   /// One tick: physics, vision, world state; then `control(world, commands)` fills our
   /// commands, which act during the next tick's steps.

@@ -4,6 +4,7 @@
 
 #include "ai/navigation/motion_command.h"
 #include "sim/camera.h"
+#include "sim_teleports.h"
 
 namespace susano::ai::test {
 
@@ -22,36 +23,19 @@ PlayHarness::PlayHarness(Division division, const sim::Realism& realism, std::ui
 
 void PlayHarness::place_robot(std::uint32_t id, const Vec2& position, double orientation,
                               TeamColor team) {
-  sim::RobotTeleport t;
-  t.id = {team, id};
-  t.x = position.x();
-  t.y = position.y();
-  t.orientation = orientation;
-  t.present = true;
-  if (auto error = simulator_.teleport_robot(t)) throw std::logic_error(error->message);
+  if (auto error =
+          simulator_.teleport_robot(ai::testing::robot_at({team, id}, position, orientation)))
+    throw std::logic_error(error->message);
 }
 
 void PlayHarness::place_ball(const Vec2& position) {
-  sim::BallTeleport t;
-  t.x = position.x();
-  t.y = position.y();
-  t.z = 0.0;
-  t.vx = 0.0;
-  t.vy = 0.0;
-  t.vz = 0.0;
-  if (auto error = simulator_.teleport_ball(t)) throw std::logic_error(error->message);
+  if (auto error = simulator_.teleport_ball(ai::testing::ball_at(position)))
+    throw std::logic_error(error->message);
 }
 
 void PlayHarness::roll_ball(const Vec2& position, const Vec2& velocity) {
-  sim::BallTeleport t;
-  t.x = position.x();
-  t.y = position.y();
-  t.z = 0.0;
-  t.vx = velocity.x();
-  t.vy = velocity.y();
-  t.vz = 0.0;
-  t.roll = true;
-  if (auto error = simulator_.teleport_ball(t)) throw std::logic_error(error->message);
+  if (auto error = simulator_.teleport_ball(ai::testing::ball_at(position, velocity, true)))
+    throw std::logic_error(error->message);
 }
 
 void PlayHarness::settle(double duration) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "sim/camera.h"
+#include "sim_teleports.h"
 
 namespace susano::ai::test {
 
@@ -26,24 +27,13 @@ TrackerHarness::TrackerHarness(Division division, const sim::VisionRealism& real
 }
 
 void TrackerHarness::place_robot(RobotId id, const Vec2& position, double orientation) {
-  sim::RobotTeleport t;
-  t.id = id;
-  t.x = position.x();
-  t.y = position.y();
-  t.orientation = orientation;
-  t.present = true;
-  if (auto error = simulator_.teleport_robot(t)) throw std::logic_error(error->message);
+  if (auto error = simulator_.teleport_robot(ai::testing::robot_at(id, position, orientation)))
+    throw std::logic_error(error->message);
 }
 
 void TrackerHarness::place_ball(const Vec2& position) {
-  sim::BallTeleport t;
-  t.x = position.x();
-  t.y = position.y();
-  t.z = 0.0;
-  t.vx = 0.0;
-  t.vy = 0.0;
-  t.vz = 0.0;
-  if (auto error = simulator_.teleport_ball(t)) throw std::logic_error(error->message);
+  if (auto error = simulator_.teleport_ball(ai::testing::ball_at(position)))
+    throw std::logic_error(error->message);
 }
 
 void TrackerHarness::kick_ball(const Vec2& velocity, double vz) {
@@ -55,15 +45,8 @@ void TrackerHarness::kick_ball(const Vec2& velocity, double vz) {
 }
 
 void TrackerHarness::roll_ball(const Vec2& position, const Vec2& velocity) {
-  sim::BallTeleport t;
-  t.x = position.x();
-  t.y = position.y();
-  t.z = 0.0;
-  t.vx = velocity.x();
-  t.vy = velocity.y();
-  t.vz = 0.0;
-  t.roll = true;
-  if (auto error = simulator_.teleport_ball(t)) throw std::logic_error(error->message);
+  if (auto error = simulator_.teleport_ball(ai::testing::ball_at(position, velocity, true)))
+    throw std::logic_error(error->message);
 }
 
 void TrackerHarness::drive(RobotId id, const Vec2& velocity, double angular) {
