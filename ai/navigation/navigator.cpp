@@ -69,7 +69,8 @@ void Navigator::build_their_obstacles() {
     const Vec2 v = moving_velocity(o.velocity);
     theirs_.add(make_moving_circle(ObstacleSource::kTheirRobot, o.id, o.position + v * lead, v,
                                    specs_.radius + w.field.max_robot_radius + p.robot_margin,
-                                   p.their_motion_horizon, p.their_radius_growth, planner_.grid()));
+                                   p.their_motion_horizon, p.their_radius_growth, planner_.grid(),
+                                   p.their_growth_horizon));
   }
 }
 

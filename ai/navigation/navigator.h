@@ -24,8 +24,12 @@ struct ObstacleParams {
   /// [s] an opponent is predicted to keep its velocity this long, then to stand (robots turn
   /// within about half a second; Susano's choice) ...
   double their_motion_horizon = 0.5;
-  /// [m/s] ... and its place grows this uncertain per second ahead.
+  /// [m/s] ... and its place grows this uncertain per second ahead ...
   double their_radius_growth = 0.1;
+  /// [s] ... for this long, then stays as uncertain (a circle that went on growing over the
+  /// 4 s horizon would be 0.4 m wider and push every target within 0.64 m of a standing
+  /// opponent away from it: no robot could play a ball or mark next to one; Susano's choice).
+  double their_growth_horizon = 1.0;
   /// [m] with MotionConstraints::contest_ball, an opponent whose centre is this close to the
   /// ball is kept at touching distance only (about a robot's width between it and the ball:
   /// the opponents that stand where our robot has to go to play it; Susano's choice).

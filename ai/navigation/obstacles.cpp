@@ -54,7 +54,8 @@ int CollisionGrid::index_at(double t) const {
 
 Obstacle make_moving_circle(ObstacleSource source, std::uint32_t id, const Vec2& position,
                             const Vec2& velocity, double radius, double motion_horizon,
-                            double radius_growth, const CollisionGrid& grid) {
+                            double radius_growth, const CollisionGrid& grid,
+                            double growth_horizon) {
   Obstacle o;
   o.shape = ObstacleShape::kMovingCircle;
   o.source = source;
@@ -65,7 +66,8 @@ Obstacle make_moving_circle(ObstacleSource source, std::uint32_t id, const Vec2&
   o.radius_growth = std::max(0.0, radius_growth);
   o.motion_horizon = std::clamp(motion_horizon, 0.0, grid.horizon());
   const Vec2 end = position + velocity * o.motion_horizon;
-  const double r = radius + o.radius_growth * grid.horizon();
+  o.growth_horizon = std::clamp(growth_horizon, 0.0, grid.horizon());
+  const double r = radius + o.radius_growth * o.growth_horizon;
   o.reach = AxisRectangle{position.cwiseMin(end), position.cwiseMax(end)}.grown(r);
   return o;
 }
@@ -144,8 +146,9 @@ Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
 }
 
 double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid) {
-  return o.shape == ObstacleShape::kMovingCircle ? o.radius + o.radius_growth * grid.time(k)
-                                                 : o.radius;
+  return o.shape == ObstacleShape::kMovingCircle
+             ? o.radius + o.radius_growth * std::min(grid.time(k), o.growth_horizon)
+             : o.radius;
 }
 
 bool is_circle(const Obstacle& o) {

@@ -33,7 +33,7 @@ struct CollisionGrid {
 
 /// The form of an obstacle: where a robot's centre must not be.
 enum class ObstacleShape : std::uint8_t {
-  kMovingCircle,      // centre a + b * min(t, motion_horizon), radius + radius_growth * t
+  kMovingCircle,      // centre a + b * min(t, motion_horizon), radius + radius_growth * min(t, growth_horizon)
   kSampledCircle,     // centre samples[k] at grid time k (the last one after), radius
   kRectangle,         // the axis rectangle from a to b, grown by radius
   kOutsideRectangle,  // everything outside the axis rectangle from a to b shrunk by radius
@@ -64,6 +64,7 @@ struct Obstacle {
   double radius = 0.0;            // [m] clearance the robot centre keeps
   double radius_growth = 0.0;     // [m/s] kMovingCircle: uncertainty added per second ahead
   double motion_horizon = 0.0;    // [s] kMovingCircle: the velocity is followed this long
+  double growth_horizon = 0.0;    // [s] kMovingCircle: the uncertainty grows this long
   const Vec2* samples = nullptr;  // kSampledCircle: one centre per grid time
   int sample_count = 0;
   /// [s] collisions later than this do not count (infinity: all count), e.g. for a team mate
@@ -73,10 +74,12 @@ struct Obstacle {
 };
 
 /// A robot (or ball) at `position` [m] moving at `velocity` [m/s] for `motion_horizon` [s], then
-/// standing, kept `radius` [m] away (plus radius_growth [m/s] per second ahead), over `grid`.
+/// standing, kept `radius` [m] away (plus radius_growth [m/s] per second ahead, for at most
+/// `growth_horizon` [s]), over `grid`.
 Obstacle make_moving_circle(ObstacleSource source, std::uint32_t id, const Vec2& position,
                             const Vec2& velocity, double radius, double motion_horizon,
-                            double radius_growth, const CollisionGrid& grid);
+                            double radius_growth, const CollisionGrid& grid,
+                            double growth_horizon = std::numeric_limits<double>::infinity());
 /// A circle that follows `samples` (one centre per grid time, e.g. a planned path); `samples`
 /// must outlive the obstacle.
 Obstacle make_sampled_circle(ObstacleSource source, std::uint32_t id, std::span<const Vec2> samples,

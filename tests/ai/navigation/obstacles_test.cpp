@@ -52,6 +52,12 @@ TEST(Obstacles, SignedDistances) {
   // At 1.5 s it stands at (1.5, 0), clearance 0.35.
   EXPECT_NEAR(obstacle_distance(m, Vec2(1.5, 1.0), g.index_at(1.5), g), 1.0 - 0.35, kEps);
   EXPECT_TRUE(circle_centre(m, 40, g).isApprox(Vec2(1.5, 0.0)));
+  // The same robot with its uncertainty growing for 1 s only: 0.3 m from 1 s on, also at 4 s.
+  const Obstacle capped = make_moving_circle(ObstacleSource::kTheirRobot, 3, Vec2(1.0, 0.0),
+                                             Vec2(1.0, 0.0), 0.2, 0.5, 0.1, g, 1.0);
+  EXPECT_NEAR(obstacle_distance(capped, Vec2(1.3, 0.5), 6, g), 0.5 - 0.23, kEps);
+  EXPECT_NEAR(obstacle_distance(capped, Vec2(1.5, 1.0), g.index_at(1.5), g), 1.0 - 0.3, kEps);
+  EXPECT_NEAR(obstacle_distance(capped, Vec2(1.5, 1.0), g.count - 1, g), 1.0 - 0.3, kEps);
 
   const Obstacle r =
       make_rectangle(ObstacleSource::kOwnDefenseArea, {Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, 0.1);
