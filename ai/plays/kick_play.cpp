@@ -49,6 +49,14 @@ double kick_speed_for_arrival(const BallModel& model, double distance, double ar
   return std::min(v0, max_speed);
 }
 
+// (v cos(a) + v_r)^2 + (v sin(a))^2 <= V^2, solved for v.
+double chip_speed_cap(double max_ball_speed, double angle, double robot_speed) {
+  const double c = std::cos(angle);
+  const double disc = max_ball_speed * max_ball_speed - robot_speed * robot_speed * (1.0 - c * c);
+  if (!(disc > 0.0)) return 0.0;
+  return std::max(0.0, -robot_speed * c + std::sqrt(disc));
+}
+
 void KickPlay::reset() {
   status_ = PlayStatus::kRunning;
   phase_ = Phase::kApproach;
@@ -71,7 +79,9 @@ double KickPlay::kick_speed(const PlayContext& context, const KickGoal& goal, co
     const double landing = goal.chip_distance > 0.0 ? goal.chip_distance : distance;
     const double gravity = context.ball.model().params().gravity;
     const double v = chip_speed_with_robot(landing, angle, robot_along, gravity);
-    return std::clamp(v, 0.0, specs.max_chip_kick_speed);
+    return std::clamp(v, 0.0,
+                      std::min(specs.max_chip_kick_speed,
+                               chip_speed_cap(params_.max_chip_ball_speed, angle, robot_along)));
   }
   double wanted = 0.0;
   if (goal.shot) {

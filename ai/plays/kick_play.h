@@ -38,6 +38,10 @@ struct KickPlayParams {
   /// [degree] above the ground for a chip: 45 flies furthest for a given speed (TIGERs' chip
   /// plate is fixed at 45).
   double chip_angle = 45.0;
+  /// [m/s] a chip's 3D speed off the kicker, the robot's own velocity included, at most this:
+  /// the rules' 6.5 less 3.5 of the realistic kicker's standard deviations at 5 m/s (0.41 m/s;
+  /// a keeper striking at 0.9 m/s with the kicker's full 5 m/s was booked twice in a match).
+  double max_chip_ball_speed = 5.0;
   /// [m] beyond the hold point that the strike aims the robot's centre at: the front meets the
   /// ball on the way, at strike_speed, with the kicker armed.
   double strike_depth = 0.05;
@@ -115,5 +119,10 @@ class KickPlay {
 /// that makes it stop exactly there.
 double kick_speed_for_arrival(const BallModel& model, double distance, double arrival_speed,
                               double max_speed);
+
+/// The largest chip speed [m/s] at `angle` [rad] whose 3D speed, with the robot's `robot_speed`
+/// [m/s] along the kick added to the horizontal part (the kicker adds the robot's velocity),
+/// stays at most `max_ball_speed` [m/s]; 0 when the robot alone is faster.
+double chip_speed_cap(double max_ball_speed, double angle, double robot_speed);
 
 }  // namespace susano::ai

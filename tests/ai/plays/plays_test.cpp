@@ -78,6 +78,19 @@ TEST(KickSpeedForArrival, ZeroArrivalStopsThereAndTheCapHolds) {
   EXPECT_LT(kick_speed_for_arrival(model, 1.0, 1.0, 6.5), 6.5);
 }
 
+TEST(ChipSpeedCap, KeepsTheThreeDimensionalSpeedWithTheRobotsOwn) {
+  const double a = kPi / 4.0;
+  // Standing: the cap is the speed itself.
+  EXPECT_NEAR(chip_speed_cap(5.0, a, 0.0), 5.0, 1e-12);
+  // Striking at 0.9 m/s: -0.9 cos(a) + sqrt(25 - 0.81 sin^2(a)) = 4.32289 m/s, and the ball's
+  // speed (4.32289 cos(a) + 0.9, 4.32289 sin(a)) is 5 m/s again.
+  const double v = chip_speed_cap(5.0, a, 0.9);
+  EXPECT_NEAR(v, -0.9 * std::cos(a) + std::sqrt(25.0 - 0.81 * 0.5), 1e-12);
+  EXPECT_NEAR(std::hypot(v * std::cos(a) + 0.9, v * std::sin(a)), 5.0, 1e-12);
+  // A robot faster than the cap on its own: no chip speed is allowed.
+  EXPECT_EQ(chip_speed_cap(5.0, 0.0, 6.0), 0.0);
+}
+
 TEST(KickPlay, GoesRoundTheBallFromTheWrongSide) {
   Scene s;
   s.set_ball(Vec2(0.0, 0.0));
