@@ -16,6 +16,9 @@ namespace {
 // A velocity change [m/s] in one step larger than this, not explained by the forces we applied,
 // means Box2D resolved a contact: the ball was hit and slides again.
 constexpr double kImpactVelocityChange = 1e-3;
+// [m/s] least speed away from a robot's centre of a ball hopping on its cover: it is off a
+// 0.09 m cover within half a second (Susano's choice; a real cover is domed at its edge).
+constexpr double kCoverRollOffSpeed = 0.2;
 }  // namespace
 
 Ball::Ball(b2World& world, const SimConfig& config)
@@ -99,13 +102,13 @@ void Ball::add_force(const Vec2& force) {
   pending_force_ += force;
 }
 
-void Ball::before_step(double dt) {
+void Ball::before_step(double dt, const BallFloor& floor) {
   const Vec2 v = velocity();
   Vec2 force = pending_force_;
   pending_force_.setZero();
 
   if (phase_ == BallPhase::kFlying) {
-    integrate_flight(dt);
+    integrate_flight(dt, floor);
   } else if (!held_) {
     const double speed = v.norm();
     if (speed > 0.0) {
@@ -134,12 +137,16 @@ void Ball::before_step(double dt) {
   if (!force.isZero()) body_->ApplyForceToCenter(force_to_b2(force), true);
 }
 
-void Ball::integrate_flight(double dt) {
+void Ball::integrate_flight(double dt, const BallFloor& floor) {
   // Exact parabola within the step.
   const double z_next = z_ + vz_ * dt - 0.5 * gravity_ * dt * dt;
-  if (z_next > 0.0) {
+  if (z_next > floor.height) {
     z_ = z_next;
     vz_ -= gravity_ * dt;
+    return;
+  }
+  if (floor.height > 0.0) {
+    hop_off_cover(floor);
     return;
   }
   // Touchdown within this step: vertical speed at impact, then the fixed-loss hop.
@@ -157,6 +164,23 @@ void Ball::integrate_flight(double dt) {
   } else {
     vz_ = vz_bounce;
   }
+}
+
+void Ball::hop_off_cover(const BallFloor& floor) {
+  // Touchdown on the cover: the hop of the carpet, but the ball never comes to rest up there (a
+  // cover is small, round-edged and moves): it hops on at least min_hop_height and leaves at
+  // least kCoverRollOffSpeed away from the robot's centre, until it drops beside the robot.
+  const double vz_impact = std::sqrt(vz_ * vz_ + 2.0 * gravity_ * std::max(0.0, z_ - floor.height));
+  const auto& chip = model_.params().chip;
+  const double damping_xy = hops_ == 0 ? chip.damping_xy_first_hop : chip.damping_xy_other_hops;
+  ++hops_;
+  Vec2 v_xy = velocity() * damping_xy;
+  const double off = v_xy.dot(floor.off);
+  if (off < kCoverRollOffSpeed) v_xy += (kCoverRollOffSpeed - off) * floor.off;
+  body_->SetLinearVelocity(to_b2(v_xy));
+  const double least_hop = std::sqrt(2.0 * gravity_ * model_.params().min_hop_height);
+  z_ = floor.height;
+  vz_ = std::max(vz_impact * chip.damping_z, least_hop);
 }
 
 void Ball::after_step() {

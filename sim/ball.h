@@ -12,6 +12,14 @@
 
 namespace susano::sim {
 
+/// The surface under a ball in the air: the carpet, or the top cover of a robot that the ball
+/// is above (its centre over the cover): a chip that comes down on a robot lands on its top,
+/// not inside it.
+struct BallFloor {
+  double height = 0.0;             // [m] of the surface (0: the carpet)
+  Vec2 off = Vec2(1.0, 0.0);       // [unit] horizontally from the robot's centre to the ball
+};
+
 class Ball {
  public:
   Ball(b2World& world, const SimConfig& config);
@@ -41,15 +49,17 @@ class Ball {
   /// Adds a force [N] on the ball for the coming step (dribbler).
   void add_force(const Vec2& force);
 
-  /// Before the Box2D step: ground friction, flight and hops.
-  void before_step(double dt);
+  /// Before the Box2D step: ground friction, flight and hops (on `floor` when it is a robot's
+  /// cover).
+  void before_step(double dt, const BallFloor& floor = {});
   /// After the Box2D step: impacts restart sliding, a slow ball stops.
   void after_step();
 
  private:
   void start_sliding(double speed);
   void start_rolling(double speed);
-  void integrate_flight(double dt);
+  void integrate_flight(double dt, const BallFloor& floor);
+  void hop_off_cover(const BallFloor& floor);
 
   b2Body* body_;
   BallModel model_;

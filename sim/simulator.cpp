@@ -145,7 +145,7 @@ void Simulator::step() {
   fire_kickers(robots_, *ball_, time_, config_.kicker, kick_noise_, events_);
   apply_dribblers(robots_, *ball_, config_.dribbler,
                   DribbleStep{config_.ball_mass, config_.ball_radius, dt}, dribbler_model_);
-  ball_->before_step(dt);
+  ball_->before_step(dt, ball_floor());
   world_->Step(static_cast<float>(dt), config_.velocity_iterations, config_.position_iterations);
   time_ += dt;
   ++steps_;
@@ -154,6 +154,25 @@ void Simulator::step() {
   record_touches_and_contacts();
   record_robot_collisions();
   refresh_states();
+}
+
+BallFloor Simulator::ball_floor() const {
+  // Only a ball in the air above a cover can come down on it; one lower than a robot's top
+  // meets its side through Box2D (PreSolve enables the contact there).
+  BallFloor floor;
+  if (!ball_->airborne()) return floor;
+  const Vec2 ball = ball_->position();
+  const double z = ball_->z();
+  for (const Robot& robot : robots_) {
+    if (!robot.present()) continue;
+    const RobotSpecs& specs = robot.specs();
+    const Vec2 d = ball - robot.position();
+    const double distance = d.norm();
+    if (distance >= specs.radius || z < specs.height || specs.height <= floor.height) continue;
+    floor.height = specs.height;
+    floor.off = distance > 0.0 ? Vec2(d / distance) : robot.heading();
+  }
+  return floor;
 }
 
 void Simulator::update_ball_relations() {

@@ -81,6 +81,8 @@ class Simulator {
   static std::uint32_t slot(RobotId id) { return robot_slot(id); }
 
  private:
+  /// The surface under the ball in the air: a robot's cover when the ball is above one.
+  BallFloor ball_floor() const;
   void update_ball_relations();
   void record_touches_and_contacts();
   void record_robot_collisions();

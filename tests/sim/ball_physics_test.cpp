@@ -119,6 +119,21 @@ TEST(BallPhysics, ChippedBallFliesOverARobot) {
   for (const SimEvent& e : sim.events()) EXPECT_NE(e.type, SimEventType::kTouch);
 }
 
+TEST(BallPhysics, ChipLandingOnARobotDropsBesideIt) {
+  for (const double vx : {0.0, 1.0}) {
+    Simulator sim(division_b_config());
+    testing::place_robot(sim, {TeamColor::kYellow, 0}, 0.0, 0.0, 0.0);
+    const RobotSpecs& specs = sim.config().specs(TeamColor::kYellow);
+    // Coming down onto the cover, just off the robot's centre.
+    place_ball(sim, 0.02, 0.01, vx, 0.0, 0.5, 0.0);
+    testing::run_for(sim, 3.0);
+    const Vec2 ball = sim.ball().position;
+    EXPECT_EQ(sim.ball().z, 0.0);
+    // On the carpet beside the robot, never inside it (a ball inside a robot stays there).
+    EXPECT_GE(ball.norm(), specs.radius + sim.config().ball_radius - 1e-3) << ball.transpose();
+  }
+}
+
 TEST(BallPhysics, LowChipHitsARobot) {
   Simulator sim(division_b_config());
   testing::place_robot(sim, {TeamColor::kYellow, 0}, 0.0, 0.0, std::numbers::pi);
