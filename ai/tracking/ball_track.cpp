@@ -176,6 +176,12 @@ void BallTrack::test_for_chip(const BallContext& context) {
       chip->rms > params.max_residual || f.touchdown_time() <= last_update_) {
     return;
   }
+  // No kicker chips faster than the ball can go: a fit that needs it is the image of something
+  // else (a ball jostled among robots and half hidden fitted as a 10 m/s chip out of the field,
+  // and the keeper followed its projection away from the real ball).
+  if (f.velocity.squaredNorm() + f.vz * f.vz > context.ball.max_speed * context.ball.max_speed) {
+    return;
+  }
   if (ground_rss - chip_rss < margin) return;
   flight_ = f;
   chosen_fit_ = chosen;

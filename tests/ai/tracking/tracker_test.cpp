@@ -457,6 +457,30 @@ TEST(Tracker, ChipLandingPointFromTheCameraCalibration) {
   EXPECT_LT(worst_late, 0.1);
 }
 
+TEST(Tracker, NoChipFasterThanAnyKick) {
+  // Detections that only a 10 m/s chip would explain (no kicker gets near it; a ball jostled
+  // among robots was once fitted so): never a ball in the air.
+  Scene scene;
+  std::mt19937_64 random(13);
+  std::normal_distribution<double> noise(0.0, 0.0014);
+  const Vec2 start(-1.0, -0.8);
+  const Vec2 direction = Vec2(2.0, 1.0).normalized();
+  const double v = 10.0 / std::sqrt(2.0), g = 9.81;
+  const int kick = 30;
+  const double kick_time = kick * kFrame + 0.005;
+  const double flight = 2.0 * v / g;
+  for (int i = 0; kick_time + flight > i * kFrame; ++i) {
+    const double t = i * kFrame;
+    const double tau = std::max(t - kick_time, 0.0);
+    const Vec2 ground = start + direction * v * tau;
+    const double z = std::max(v * tau - 0.5 * g * tau * tau, 0.0);
+    const Vec2 seen =
+        test::seen_from(kCamera0, ground, z, kRadius) + Vec2(noise(random), noise(random));
+    const WorldState& w = scene.tick(t, [&](FrameBuilder& f) { f.ball(seen); });
+    EXPECT_FALSE(w.ball.flying) << "at " << w.time;
+  }
+}
+
 // ---- geometry, referee, clocks, bad input -----------------------------------------------------
 
 TEST(Tracker, FieldAndBallModelFromTheGeometryPacket) {
