@@ -51,6 +51,7 @@ add_library(susano_ai
   strategies/timeout_strategy.cpp
   susano_ai.cpp
   tactics/ball_tactics.cpp
+  tactics/dribble_guard.cpp
   tactics/goalie.cpp
   tactics/kick_choice.cpp
   tactics/robot_skills.cpp

@@ -15,6 +15,7 @@
 #include "ai/possession.h"
 #include "ai/roles/role_assignment.h"
 #include "ai/strategies/ball_in_play.h"
+#include "ai/tactics/dribble_guard.h"
 #include "ai/tracking/tracker_params.h"
 #include "common/robot_specs.h"
 
@@ -123,6 +124,7 @@ struct AiParams {
   TrapPlayParams trap;
   DribblePlayParams dribble;
   StrategyParams strategies;
+  DribbleGuardParams dribble_guard;
 };
 
 }  // namespace susano::ai

@@ -21,7 +21,8 @@ SusanoAi::SusanoAi(const AiParams& params)
       roles_(params.roles),
       passes_(params.pass),
       skills_(params),
-      memory_(params.strategies.attack) {}
+      memory_(params.strategies.attack),
+      dribble_guard_(params.dribble_guard) {}
 
 void SusanoAi::tick(const Observation& observation, TeamCommand& command) {
   // A copy (its buffers reused: no allocation once warm) whose situation says when a set
@@ -39,6 +40,8 @@ void SusanoAi::tick(const Observation& observation, TeamCommand& command) {
   StrategyContext context{
       world, ball, ball_predictor_.model(), possession, params_, skills_, roles_, passes_, memory_};
   super_.plan(context, plan_);
+  dribble_guard_.update(world, params_.robot);
+  dribble_guard_.apply(world, plan_);
   execute(frame, command);
   annotate(frame, command);
   tracker_.set_commands(command, observation.time);

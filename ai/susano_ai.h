@@ -16,6 +16,7 @@
 #include "ai/strategies/game_memory.h"
 #include "ai/strategies/super_strategy.h"
 #include "ai/strategies/team_plan.h"
+#include "ai/tactics/dribble_guard.h"
 #include "ai/tactics/robot_skills.h"
 #include "ai/team_frame.h"
 #include "ai/tracking/tracker.h"
@@ -60,6 +61,7 @@ class SusanoAi : public Controller {
   GameMemory memory_;
   SuperStrategy super_;
   TeamPlan plan_;
+  DribbleGuard dribble_guard_;
 };
 
 }  // namespace susano::ai

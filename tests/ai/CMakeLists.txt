@@ -81,6 +81,7 @@ susano_add_test(NAME ai_strategy_tests
     strategies/situations_test.cpp
     strategies/super_strategy_test.cpp
     strategies/whole_match_test.cpp
+    tactics/dribble_guard_test.cpp
     tactics/goalie_test.cpp
   LIBS susano_ai susano_sim susano_scenarios)
 target_include_directories(ai_strategy_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
