@@ -69,7 +69,8 @@ std::string RuleReport::describe() const {
   out << "; halt moving ticks " << halt_moving << ", stop too fast ticks " << stop_too_fast
       << ", stop too close ticks " << stop_too_close << " (closest " << worst_stop_distance
       << " m, fastest " << worst_stop_speed << " m/s); placements " << placements_succeeded << "/"
-      << placements << " (failed " << placements_failed << "); goals " << goals
+      << placements << " (failed " << placements_failed << ", " << placements_off_carpet
+      << " beyond the walls not counted); goals " << goals
       << "; rejected commands " << command_errors << " (" << first_command_error
       << "); unannotated ticks " << unannotated << "/" << ticks;
   if (!stop_too_close_tactics.empty()) {
@@ -93,8 +94,10 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
     const Referee_Command c = ref.command();
     if ((team_ == TeamColor::kBlue && c == Referee_Command_BALL_PLACEMENT_BLUE) ||
         (team_ == TeamColor::kYellow && c == Referee_Command_BALL_PLACEMENT_YELLOW)) {
-      ++report_.placements;
       placement_from_ = tick.simulator.ball().position;
+      placement_off_carpet_ =
+          !tick.simulator.config().geometry.playing_area().contains(placement_from_);
+      ++(placement_off_carpet_ ? report_.placements_off_carpet : report_.placements);
       placement_to_ = Vec2(ref.designated_position().x(), ref.designated_position().y()) / 1000.0;
     }
   }
@@ -119,7 +122,11 @@ void RuleObserver::on_tick(const sim::MatchTick& tick) {
   for (const GameEvent& e : tick.game_events) {
     if (sim::event_team(e) != team_) continue;
     const std::string type = GameEvent_Type_Name(e.type());
-    if (e.type() == GameEvent::PLACEMENT_SUCCEEDED) {
+    const bool placement_result =
+        e.type() == GameEvent::PLACEMENT_SUCCEEDED || e.type() == GameEvent::PLACEMENT_FAILED;
+    if (placement_result && placement_off_carpet_) {
+      continue;
+    } else if (e.type() == GameEvent::PLACEMENT_SUCCEEDED) {
       ++report_.placements_succeeded;
     } else if (e.type() == GameEvent::PLACEMENT_FAILED) {
       ++report_.placements_failed;

@@ -28,6 +28,9 @@ struct RuleReport {
   int placements = 0;                // BALL_PLACEMENT commands for the team
   int placements_succeeded = 0;      // PLACEMENT_SUCCEEDED by the team
   int placements_failed = 0;         // PLACEMENT_FAILED by the team
+  /// BALL_PLACEMENT commands for a ball beyond the walls (a chip over them): no robot can get
+  /// there, so they count in none of the above.
+  int placements_off_carpet = 0;
   int goals = 0;                     // goals scored by the team
   int command_errors = 0;            // commands of the team the simulator rejected
   int ticks = 0;                     // ticks watched
@@ -63,6 +66,7 @@ class RuleObserver : public sim::MatchObserver {
   std::uint32_t last_command_ = 0;
   double command_since_ = 0.0;          // [s]
   Vec2 placement_from_ = Vec2::Zero();  // [m] the ball when our placement was commanded
+  bool placement_off_carpet_ = false;    // ... beyond the walls
   Vec2 placement_to_ = Vec2::Zero();    // [m] its designated position
   bool started_ = false;
 };
