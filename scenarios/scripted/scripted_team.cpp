@@ -253,10 +253,11 @@ void ScriptedTeam::decide(TeamCommand& command) {
     }
   }
 
+  track_kicker(closest);
   if (situation == GameSituation::kRunning) {
     field_robots_.clear();
     for (const SeenRobot& r : robots) {
-      if (r.id.id != keeper_id) field_robots_.push_back(&r);
+      if (r.id.id != keeper_id && may_touch_ball(r.id.id)) field_robots_.push_back(&r);
     }
     plan(field_robots_);
   }
@@ -273,7 +274,8 @@ void ScriptedTeam::decide(TeamCommand& command) {
 
     switch (situation) {
       case GameSituation::kRunning:
-        command.robots.push_back(play_robot(robot));
+        command.robots.push_back(may_touch_ball(robot.id.id) ? play_robot(robot)
+                                                             : keep_off_ball(robot));
         break;
       case GameSituation::kOurKickoff:
       case GameSituation::kOurFreeKick:
@@ -335,6 +337,61 @@ void ScriptedTeam::decide(TeamCommand& command) {
         break;
     }
   }
+}
+
+void ScriptedTeam::track_kicker(const SeenRobot* taker) {
+  const GameSituation situation = world_.situation();
+  const bool our_restart = previous_situation_ == GameSituation::kOurKickoff ||
+                           previous_situation_ == GameSituation::kOurFreeKick;
+  if (situation != GameSituation::kRunning) {
+    kicker_ = kNoRobot;  // a stoppage or a new restart: the last one is over
+  } else if (our_restart) {
+    kicker_ = restart_taker_;  // our kick put the ball in play
+  }
+  previous_situation_ = situation;
+  const bool taking = situation == GameSituation::kOurKickoff ||
+                      situation == GameSituation::kOurFreeKick;
+  restart_taker_ = taking && taker != nullptr ? taker->id.id : kNoRobot;
+  if (kicker_ == kNoRobot || !world_.ball()) return;
+  // Another robot at the ball: it touched it, and the kicker may play again.
+  const Eigen::Vector2d ball = world_.ball()->position;
+  const double touching =
+      world_.field().max_robot_radius + world_.field().ball_radius + params_.touch_margin;
+  for (const SeenRobot& r : world_.own_robots()) {
+    if (r.id.id == kicker_) continue;
+    if ((r.position - ball).norm() < touching || world_.dribbler_contact(r.id.id)) {
+      kicker_ = kNoRobot;
+      return;
+    }
+  }
+  for (const SeenRobot& r : world_.opponents()) {
+    if ((r.position - ball).norm() < touching) {
+      kicker_ = kNoRobot;
+      return;
+    }
+  }
+}
+
+RobotCommand ScriptedTeam::keep_off_ball(const SeenRobot& robot) const {
+  // Back away from the ball, and out of its way when it comes towards the robot.
+  const SeenBall& ball = *world_.ball();
+  Eigen::Vector2d target = away_from(ball.position, robot.position, params_.kicker_keep_off);
+  const double speed = ball.velocity.norm();
+  if (speed > kKeeperClearSpeed) {
+    const Eigen::Vector2d direction = ball.velocity / speed;
+    const Eigen::Vector2d offset = target - ball.position;
+    const double along = offset.dot(direction);
+    const double across = cross(direction, offset);
+    if (along > 0.0 && std::abs(across) < params_.kicker_keep_off) {
+      target += perpendicular(direction) * std::copysign(params_.kicker_keep_off, across);
+    }
+  }
+  target = world_.field().field_area().clamp_inside(target, world_.field().max_robot_radius);
+  target = outside_defense_areas(world_.field(), target, params_.defense_margin);
+  target = route_around_in_field(world_.field(), robot.position, target, ball.position,
+                                 kBallOnFront + params_.touch_margin + params_.route_margin);
+  return velocity_command(robot.id.id, move_to(robot, target, angle_of(ball.position - robot.position),
+                                               params_.motion));
 }
 
 }  // namespace susano::scenarios

@@ -33,6 +33,11 @@ struct ScriptedTeamParams {
   double placement_done_distance = 0.05;   // [m] ball to target (rules: 0.15)
   double placement_clearance = 0.15;       // [m] the placer backs off this far from the ball
   double tick_interval = 0.015;            // [s] between controller ticks (3 x 5 ms)
+  // After our kickoff or free kick the kicker keeps off the ball until another robot touched it
+  // (rules 8.2, double touch): it stands this far [m] from the ball, and a robot whose hull is
+  // this close [m] to the ball (vision noise included) counts as touching it.
+  double kicker_keep_off = 0.35;
+  double touch_margin = 0.02;
   MotionLimits motion;
 };
 
@@ -55,6 +60,9 @@ class ScriptedTeam : public Controller {
   /// Where a robot that does not take our free kick waits for it (default: `waiting`, a spot
   /// round the ball on our side).
   virtual RobotCommand support_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting);
+  /// False for the kicker of our last kickoff or free kick until another robot touched the ball
+  /// (rules 8.2): such a robot is not given to plan() or play_robot() but kept off the ball.
+  bool may_touch_ball(std::uint32_t id) const { return id != kicker_; }
   /// The strategy name to annotate ("chaser", "wall", ...).
   virtual std::string strategy() const { return name(); }
 
@@ -77,6 +85,8 @@ class ScriptedTeam : public Controller {
 
  private:
   void decide(TeamCommand& command);
+  void track_kicker(const SeenRobot* taker);
+  RobotCommand keep_off_ball(const SeenRobot& robot) const;
   RobotCommand place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
                           const Eigen::Vector2d& target) const;
   RobotCommand pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
@@ -91,6 +101,10 @@ class ScriptedTeam : public Controller {
   std::array<GlobalVelocity, kMaxRobotId + 1> last_command_{};  // per robot id, last tick
   /// Where go_to sent each robot this tick, for the annotations (mutable: go_to is a query).
   mutable std::array<std::optional<Eigen::Vector2d>, kMaxRobotId + 1> targets_{};
+  static constexpr std::uint32_t kNoRobot = kMaxRobotId + 1;
+  GameSituation previous_situation_ = GameSituation::kHalt;
+  std::uint32_t restart_taker_ = kNoRobot;  // who took our kickoff or free kick last tick
+  std::uint32_t kicker_ = kNoRobot;         // who must not touch the ball again yet
 };
 
 /// A velocity command for robot `id`.
