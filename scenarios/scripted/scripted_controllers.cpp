@@ -154,6 +154,15 @@ void add_scripted_controllers(ControllerRegistry& registry) {
            "aim this far inside the post [m]", 0.0, 1.0},
           {"rebound_depth", [](ShooterParams& p) -> double& { return p.rebound_depth; },
            "waiting robots stand this far from the opponent goal line [m]", 0.0, kFieldScale},
+          {"penalty_range", [](ShooterParams& p) -> double& { return p.penalty_range; },
+           "a penalty is shot from closer than this to the goal centre [m]", 0.0, kFieldScale},
+          {"penalty_shot_speed", [](ShooterParams& p) -> double& { return p.penalty_shot_speed; },
+           "kick speed of a penalty shot [m/s]", 0.5, kMaxKick},
+          {"penalty_tap_beyond", [](ShooterParams& p) -> double& { return p.penalty_tap_beyond; },
+           "a penalty tap sends the ball this far into penalty_range [m]", 0.0, kFieldScale},
+          {"penalty_tap_arrival",
+           [](ShooterParams& p) -> double& { return p.penalty_tap_arrival; },
+           "arriving there this fast [m/s]", 0.0, kMaxKick},
       })));
 }
 

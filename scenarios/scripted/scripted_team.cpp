@@ -17,6 +17,16 @@ constexpr double kKeeperDepth = 0.15;
 constexpr double kPenaltyKeeperDepth = 0.04;
 // At a penalty the other robots stand this far [m] behind the ball (rules: 1 m).
 constexpr double kPenaltyBehind = 1.2;
+// Robots not taking a penalty line up behind the ball from this far [m] to the side of it, this
+// far [m] apart.
+constexpr double kPenaltyLaneOffset = 0.35;
+constexpr double kPenaltyLaneSpacing = 0.4;
+// A robot closer than this [m] to the way of a moving robot is walked round (two hulls and room).
+constexpr double kRobotClearance = 0.3;
+// ... when it is within this distance [m] ahead.
+constexpr double kRobotLookAhead = 0.8;
+// Another robot takes over our restart only when it is this much [m] closer to the ball.
+constexpr double kTakerHysteresis = 0.3;
 // At kickoff the kicker waits this far [m] behind the ball, in its own half.
 constexpr double kKickoffWait = 0.3;
 // Field robots spread around the ball on an arc at STOP and free kicks [rad between robots].
@@ -172,8 +182,30 @@ RobotCommand ScriptedTeam::hold_position(const SeenRobot& robot, Eigen::Vector2d
                                    params_.stop_distance - params_.route_margin);
   }
   const Eigen::Vector2d face = world_.ball() ? world_.ball()->position : world_.opponent_goal();
-  return velocity_command(robot.id.id,
-                          move_to(robot, target, angle_of(face - robot.position), limits));
+  return velocity_command(robot.id.id, move_to(robot, avoid_robots(robot, target),
+                                               angle_of(face - robot.position), limits));
+}
+
+Eigen::Vector2d ScriptedTeam::avoid_robots(const SeenRobot& robot,
+                                           const Eigen::Vector2d& target) const {
+  // Round the nearest robot in the way, so that robots crossing the field to their restart
+  // positions do not run into each other (a crash is a foul).
+  const Segment way{robot.position, target};
+  const SeenRobot* blocking = nullptr;
+  double nearest = kRobotLookAhead;
+  for (const auto* robots : {&world_.own_robots(), &world_.opponents()}) {
+    for (const SeenRobot& other : *robots) {
+      if (&other == &robot || (other.id == robot.id)) continue;
+      const double ahead = (other.position - robot.position).norm();
+      if (ahead < nearest && way.distance_to(other.position) < kRobotClearance &&
+          (target - other.position).norm() > kRobotClearance) {
+        nearest = ahead;
+        blocking = &other;
+      }
+    }
+  }
+  if (blocking == nullptr || (target - robot.position).norm() < kRobotClearance) return target;
+  return route_around(robot.position, target, blocking->position, kRobotClearance);
 }
 
 RobotCommand ScriptedTeam::kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
@@ -244,14 +276,23 @@ void ScriptedTeam::decide(TeamCommand& command) {
   // The field robot closest to the ball takes kickoffs, free kicks and penalties.
   const SeenRobot* closest = nullptr;
   double closest_distance = std::numeric_limits<double>::infinity();
+  const SeenRobot* previous = nullptr;
   for (const SeenRobot& r : robots) {
     if (r.id.id == keeper_id) continue;
     const double d = (r.position - ball).norm();
+    if (r.id.id == taker_) previous = &r;
     if (d < closest_distance) {
       closest_distance = d;
       closest = &r;
     }
   }
+  // The taker stays the taker unless another robot is clearly closer, so that two robots at
+  // about the same distance do not take turns walking to the ball.
+  if (previous != nullptr &&
+      (previous->position - ball).norm() < closest_distance + kTakerHysteresis) {
+    closest = previous;
+  }
+  taker_ = closest != nullptr ? closest->id.id : kNoRobot;
 
   track_kicker(closest);
   if (situation == GameSituation::kRunning) {
@@ -263,6 +304,7 @@ void ScriptedTeam::decide(TeamCommand& command) {
   }
 
   int spread_index = 0;
+  int penalty_index = 0;
   for (const SeenRobot& robot : robots) {
     if (robot.id.id == keeper_id) {
       command.robots.push_back(keeper(robot));
@@ -272,7 +314,17 @@ void ScriptedTeam::decide(TeamCommand& command) {
     // A place around the ball on our side, each robot at its own angle, inside the field.
     const Eigen::Vector2d waiting = waiting_spot(ball, own_goal, spread_index++);
 
-    switch (situation) {
+    // A penalty in play is still a penalty until the referee stops it (rules 5.3.5): the kicker
+    // plays on alone, everyone else stays behind the ball.
+    const GameSituation raw = world_.referee().situation();
+    const bool penalty_on = situation == GameSituation::kRunning &&
+                            (raw == GameSituation::kOurPenalty || raw == GameSituation::kTheirPenalty);
+    const GameSituation acting =
+        !penalty_on ? situation
+        : raw == GameSituation::kOurPenalty && taker ? GameSituation::kOurPenalty
+        : raw == GameSituation::kOurPenalty          ? GameSituation::kOurPenaltyPrepare
+                                                     : GameSituation::kTheirPenalty;
+    switch (acting) {
       case GameSituation::kRunning:
         command.robots.push_back(may_touch_ball(robot.id.id) ? play_robot(robot)
                                                              : keep_off_ball(robot));
@@ -320,13 +372,29 @@ void ScriptedTeam::decide(TeamCommand& command) {
       case GameSituation::kTheirPenalty: {
         // Everyone but the kicker and the keeper 1 m behind the ball (rules 5.3.5): on the side
         // of it away from the goal under attack, whichever team they are.
-        const bool ours = situation == GameSituation::kOurPenaltyPrepare;
+        const bool ours = acting == GameSituation::kOurPenaltyPrepare;
         const int attacked_side = ours ? -side : side;
-        Eigen::Vector2d spot = waiting;
-        if (taker && ours) {
-          spot = ball + (own_goal - ball).normalized() * (kBallOnFront + params_.approach_distance);
-        } else {
-          spot.x() = ball.x() - attacked_side * kPenaltyBehind;
+        if (taker && ours && !penalty_on) {
+          // Straight to its spot behind the ball: the kicker alone may come close to it.
+          const Eigen::Vector2d spot =
+              ball + (own_goal - ball).normalized() * (kBallOnFront + params_.approach_distance);
+          const Eigen::Vector2d way =
+              route_around(robot.position, spot, ball, kBallOnFront + params_.touch_margin * 2.0);
+          command.robots.push_back(velocity_command(
+              robot.id.id, move_to(robot, avoid_robots(robot, way), angle_of(ball - spot),
+                                   params_.motion)));
+          break;
+        }
+        // On the line behind the ball, each team on its own side of the ball (blue to the left
+        // of the attack, yellow to the right), so that the two teams do not meet there.
+        const double team_side = world_.own_color() == TeamColor::kBlue ? 1.0 : -1.0;
+        const int index = penalty_index++;
+        Eigen::Vector2d spot(ball.x() - attacked_side * kPenaltyBehind,
+                             ball.y() + attacked_side * team_side *
+                                            (kPenaltyLaneOffset + index * kPenaltyLaneSpacing));
+        if (!world_.field().in_field(spot, -world_.field().max_robot_radius)) {
+          spot.y() = ball.y() - attacked_side * team_side *
+                                    (kPenaltyLaneOffset + index * kPenaltyLaneSpacing);
         }
         command.robots.push_back(hold_position(robot, spot, params_.motion.max_speed));
         break;

@@ -86,6 +86,8 @@ class ScriptedTeam : public Controller {
  private:
   void decide(TeamCommand& command);
   void track_kicker(const SeenRobot* taker);
+  /// Where to head for on the way to `target` so as to walk round the nearest robot in the way.
+  Eigen::Vector2d avoid_robots(const SeenRobot& robot, const Eigen::Vector2d& target) const;
   RobotCommand keep_off_ball(const SeenRobot& robot) const;
   RobotCommand place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
                           const Eigen::Vector2d& target) const;
@@ -104,7 +106,8 @@ class ScriptedTeam : public Controller {
   static constexpr std::uint32_t kNoRobot = kMaxRobotId + 1;
   GameSituation previous_situation_ = GameSituation::kHalt;
   std::uint32_t restart_taker_ = kNoRobot;  // who took our kickoff or free kick last tick
-  std::uint32_t kicker_ = kNoRobot;         // who must not touch the ball again yet
+  std::uint32_t kicker_ = kNoRobot;
+  std::uint32_t taker_ = kNoRobot;  // who takes our restarts (the field robot nearest the ball)         // who must not touch the ball again yet
 };
 
 /// A velocity command for robot `id`.
