@@ -176,13 +176,18 @@ RobotCommand ScriptedTeam::hold_position(const SeenRobot& robot, Eigen::Vector2d
   MotionLimits limits = params_.motion;
   limits.max_speed = std::min(limits.max_speed, speed);
   target = world_.field().field_area().clamp_inside(target, world_.field().max_robot_radius);
+  bool near_ball = false;
   if (world_.ball() && world_.situation() != GameSituation::kRunning) {
     // Outside running play the ball is out of bounds for everyone but the kicker.
+    const double keep = params_.stop_distance - params_.route_margin;
+    near_ball = (robot.position - world_.ball()->position).norm() < keep;
     target = route_around_in_field(world_.field(), robot.position, target, world_.ball()->position,
-                                   params_.stop_distance - params_.route_margin);
+                                   keep);
   }
+  // Walking round robots on the way, but first of all away from a ball it must keep off.
+  if (!near_ball) target = avoid_robots(robot, target);
   const Eigen::Vector2d face = world_.ball() ? world_.ball()->position : world_.opponent_goal();
-  return velocity_command(robot.id.id, move_to(robot, avoid_robots(robot, target),
+  return velocity_command(robot.id.id, move_to(robot, target,
                                                angle_of(face - robot.position), limits));
 }
 
@@ -217,6 +222,8 @@ RobotCommand ScriptedTeam::kick_ball_towards(const SeenRobot& robot, const Eigen
   approach.lateral_tolerance = params_.lateral_tolerance;
   approach.motion = params_.motion;
   approach.defense_margin = params_.defense_margin;
+  approach.max_lateral_speed = params_.max_lateral_speed;
+  approach.own_speed_gain = params_.own_speed_gain;
   return scenarios::kick_ball_towards(world_.field(), robot, ball, aim, speed, angle, approach);
 }
 

@@ -19,6 +19,8 @@ namespace susano::scenarios {
 struct ScriptedTeamParams {
   double kick_speed = 5.0;            // [m/s] straight kick towards the goal (restarts, clears)
   double approach_distance = 0.05;    // [m] gap behind the ball before the final approach
+  double max_lateral_speed = 0.15;    // [m/s] across the kick line, for the final approach
+  double own_speed_gain = 1.5;        // [1] a kick is softened by this times the robot's speed
   double alignment_tolerance = 0.08;  // [rad] heading error allowed for the final approach
   double lateral_tolerance = 0.03;    // [m] offset from the kick line allowed for the approach
   double stop_distance = 0.8;         // [m] from the ball during STOP (rules: 0.5 from the hull)

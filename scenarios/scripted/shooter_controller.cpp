@@ -65,6 +65,8 @@ RobotCommand ShooterController::take_penalty(const SeenRobot& robot) const {
   approach.alignment_tolerance = params_.penalty_alignment;  // the corner is narrow
   approach.lateral_tolerance = team.lateral_tolerance;
   approach.defense_margin = team.defense_margin;
+  approach.max_lateral_speed = team.max_lateral_speed;
+  approach.own_speed_gain = team.own_speed_gain;
   approach.motion = team.motion;
   const Eigen::Vector2d towards_goal = (goal - ball).normalized();
   const double rolling = std::max(0.0, seen.velocity.dot(towards_goal));

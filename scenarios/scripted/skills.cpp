@@ -46,12 +46,13 @@ RobotCommand kick_ball_towards(const FieldGeometry& field, const SeenRobot& robo
   // The robot's own speed towards the ball adds to a straight kick's: kick that much softer.
   if (angle <= 0.0) {
     const double own = std::max(0.0, robot.velocity.dot(direction));
-    speed = std::max(kMinKickFraction * speed, speed - own);
+    speed = std::max(kMinKickFraction * speed, speed - approach.own_speed_gain * own);
   }
+  const bool settled = std::abs(cross(direction, robot.velocity)) < approach.max_lateral_speed;
   RobotCommand c;
   c.id = robot.id.id;
   if (behind > 0.0 && lateral < approach.lateral_tolerance &&
-      heading_error < approach.alignment_tolerance) {
+      heading_error < approach.alignment_tolerance && settled) {
     // Lined up: drive through the ball with the kicker armed.
     c.move = move_to(robot, ball + direction * kBallOnFront, heading, approach.motion);
     c.kick_speed = speed;

@@ -3,6 +3,7 @@
 // opponents and the per-robot scripts of scenario files.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include <Eigen/Core>
@@ -25,6 +26,12 @@ struct KickApproach {
   MotionLimits motion;
   /// [m] the approach keeps this far out of both defense areas; nullopt: it may enter them.
   std::optional<double> defense_margin;
+  /// [m/s] lined up only while the robot moves across the kick line slower than this: a robot
+  /// still sliding sideways into the ball adds its own velocity and sends the ball off the line.
+  double max_lateral_speed = std::numeric_limits<double>::infinity();
+  /// [1] a straight kick is softened by this many times the robot's own speed towards the aim
+  /// (the ball leaves a moving front faster than the kicker alone would send it).
+  double own_speed_gain = 1.0;
 };
 
 /// Gets behind the ball on the line to `aim` and drives through it with the kicker armed at
