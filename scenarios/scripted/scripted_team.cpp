@@ -31,6 +31,10 @@ constexpr double kTakerHysteresis = 0.3;
 constexpr double kKickoffWait = 0.3;
 // Field robots spread around the ball on an arc at STOP and free kicks [rad between robots].
 constexpr double kSpreadAngle = 0.5;
+// A ball faster than this [m/s] towards our goal line is a shot the keeper goes to meet, when
+// it crosses the keeper's line no further than this [m] outside the posts.
+constexpr double kKeeperReactSpeed = 0.5;
+constexpr double kKeeperReach = 0.3;
 // A slow ball [m/s] in our defense area is the keeper's to clear.
 constexpr double kKeeperClearSpeed = 0.5;
 
@@ -243,8 +247,25 @@ RobotCommand ScriptedTeam::keeper(const SeenRobot& robot) const {
         ball.velocity.norm() < kKeeperClearSpeed) {
       return kick_ball_towards(robot, ball.position, world_.opponent_goal(), params_.kick_speed);
     }
-    target.y() = std::clamp(ball.position.y(), -field.goal_width / 2.0, field.goal_width / 2.0);
+    // Covering the goal: on the line from the ball to the goal centre, or, for a ball on its
+    // way to the goal, where it crosses the keeper's line.
+    const double half = field.goal_width / 2.0;
+    const double to_line = target.x() - ball.position.x();
+    double y = ball.position.y();
+    const double ball_to_goal = goal.x() - ball.position.x();
+    const bool in_front = to_line * -side < 0.0;  // the ball is further out than the keeper
+    if (in_front && std::abs(ball_to_goal) > kKeeperDepth) {
+      y += (goal.y() - ball.position.y()) * (to_line / ball_to_goal);
+    }
+    const double approach = ball.velocity.x() * side;  // towards our goal line [m/s]
+    if (approach > kKeeperReactSpeed && to_line * ball.velocity.x() > 0.0) {
+      const double crossing = ball.position.y() + ball.velocity.y() * (to_line / ball.velocity.x());
+      if (std::abs(crossing - goal.y()) < half + kKeeperReach) y = crossing;
+    }
+    target.y() = std::clamp(y, goal.y() - half, goal.y() + half);
   }
+  // At the opponent's placement even the keeper keeps off the ball's way (rules 8.4.3).
+  if (situation == GameSituation::kTheirPlacement) target = clear_of_placement(robot, target);
   const double heading = side > 0 ? kPi : 0.0;
   return velocity_command(robot.id.id, move_to(robot, target, heading, params_.motion));
 }
