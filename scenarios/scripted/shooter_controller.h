@@ -20,9 +20,9 @@ struct ShooterParams {
   // A penalty is taken closer, whatever shoot_range says: the kicker taps the ball towards the
   // goal until it lies within this distance [m] of the goal centre (outside the defense area,
   // where it may not touch it), then shoots at this speed [m/s], under the rules' 6.5 m/s.
-  double penalty_range = 2.0;
+  double penalty_range = 1.7;
   double penalty_shot_speed = 5.5;
-  double penalty_alignment = 0.05;      // [rad] heading error allowed for the penalty shot
+  double penalty_alignment = 0.08;      // [rad] heading error allowed for the penalty shot
   double penalty_tap_beyond = 0.3;      // [m] a tap sends the ball this far into that range,
   double penalty_tap_arrival = 0.5;     // [m/s] arriving there this fast
   double penalty_catch_up_speed = 0.5;  // [m/s] the kicker closes in on the ball this fast
