@@ -21,8 +21,11 @@ constexpr double kPassEndSpeed = 0.25;
 constexpr double kPassExtraTime = 1.0;
 // Opponents this close [m] to the ball stand at the kick point and do not block the lane.
 constexpr double kIgnoreAtBall = 0.15;
-// Forward progress [m] towards the opponent goal is worth this much lane clearance [m].
+// Forward progress [m] towards the opponent goal is worth this much lane clearance [m] ...
 constexpr double kProgressWeight = 0.5;
+// ... of which no more than this [m] counts: a lane this clear is open, and more does not make
+// a sideways pass better than one forward.
+constexpr double kUsefulClearance = 1.0;
 // The last stretch [m] of a shot lane, in front of the goal, is the keeper's: it does not count.
 constexpr double kKeeperZone = 0.5;
 // Support robots spread over this fraction of the field width.
@@ -102,7 +105,7 @@ std::uint32_t PasserController::choose_receiver(const SeenRobot& holder) const {
     const double clearance = lane_clearance(world(), ball, r.position, kIgnoreAtBall);
     if (clearance < params_.pass_clearance) continue;
     const double progress = (ball - goal).norm() - (r.position - goal).norm();
-    const double score = std::min(clearance, params_.max_pass) + kProgressWeight * progress;
+    const double score = std::min(clearance, kUsefulClearance) + kProgressWeight * progress;
     if (score > best_score) {
       best_score = score;
       best = r.id.id;
@@ -203,7 +206,7 @@ Eigen::Vector2d PasserController::support_spot(const SeenRobot& robot) const {
         std::clamp(ball.x() + their_side * depth * params_.support_distance, -x_room, x_room);
     const Eigen::Vector2d spot = away_from(ball, Eigen::Vector2d(x, y), params_.min_pass);
     const double clearance =
-        std::min(lane_clearance(world(), ball, spot, kIgnoreAtBall), params_.max_pass);
+        std::min(lane_clearance(world(), ball, spot, kIgnoreAtBall), kUsefulClearance);
     const double score = clearance + kProgressWeight * depth * params_.support_distance;
     if (score > best_clearance) {
       best_clearance = score;
