@@ -429,7 +429,9 @@ void ScriptedTeam::decide(TeamCommand& command) {
       }
       default:
         // STOP, their kickoff or free kick, placements: keep away from the ball, slowly.
-        command.robots.push_back(hold_position(robot, waiting, params_.stop_speed));
+        command.robots.push_back(acting == GameSituation::kTheirFreeKick
+                                     ? defend_restart(robot, waiting)
+                                     : hold_position(robot, waiting, params_.stop_speed));
         break;
     }
   }
@@ -501,6 +503,10 @@ RobotCommand ScriptedTeam::take_restart(const SeenRobot& taker) {
 
 RobotCommand ScriptedTeam::support_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting) {
   return hold_position(robot, waiting, params_.motion.max_speed);
+}
+
+RobotCommand ScriptedTeam::defend_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting) {
+  return hold_position(robot, waiting, params_.stop_speed);
 }
 
 RobotCommand ScriptedTeam::go_to(const SeenRobot& robot, Eigen::Vector2d target,

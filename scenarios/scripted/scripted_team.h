@@ -65,6 +65,9 @@ class ScriptedTeam : public Controller {
   /// False for the kicker of our last kickoff or free kick until another robot touched the ball
   /// (rules 8.2): such a robot is not given to plan() or play_robot() but kept off the ball.
   bool may_touch_ball(std::uint32_t id) const { return id != kicker_; }
+  /// Where a field robot waits for the opponent's free kick (default: `waiting`, a spot round
+  /// the ball on our side, at the STOP distance).
+  virtual RobotCommand defend_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting);
   /// The strategy name to annotate ("chaser", "wall", ...).
   virtual std::string strategy() const { return name(); }
 

@@ -25,11 +25,18 @@ class WallController : public ScriptedTeam {
  protected:
   void plan(std::span<const SeenRobot* const> field_robots) override;
   RobotCommand play_robot(const SeenRobot& robot) override;
+  RobotCommand defend_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting) override;
 
  private:
+  /// Puts the wall's spots `distance` [m] from our goal centre towards the ball, for `robots` in
+  /// their order across the wall (kept in order_); returns how many robots it placed.
+  std::size_t place_wall(std::span<const SeenRobot* const> robots, double distance);
+
   WallParams params_;
   std::array<Eigen::Vector2d, kMaxRobotId + 1> spot_{};  // per robot id, this tick
   std::uint32_t clearer_ = kMaxRobotId + 1;              // id of the robot that clears, if any
+  std::array<const SeenRobot*, kMaxRobotId + 1> order_{};  // the wall's robots across it
+  std::array<const SeenRobot*, kMaxRobotId + 1> restart_robots_{};  // scratch at restarts
 };
 
 }  // namespace susano::scenarios
