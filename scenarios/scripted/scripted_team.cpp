@@ -220,6 +220,11 @@ Eigen::Vector2d ScriptedTeam::avoid_robots(const SeenRobot& robot,
 RobotCommand ScriptedTeam::kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                              const Eigen::Vector2d& aim, double speed,
                                              double angle) const {
+  return scenarios::kick_ball_towards(world_.field(), robot, ball, aim, speed, angle,
+                                      kick_approach());
+}
+
+KickApproach ScriptedTeam::kick_approach() const {
   KickApproach approach;
   approach.approach_distance = params_.approach_distance;
   approach.alignment_tolerance = params_.alignment_tolerance;
@@ -228,7 +233,7 @@ RobotCommand ScriptedTeam::kick_ball_towards(const SeenRobot& robot, const Eigen
   approach.defense_margin = params_.defense_margin;
   approach.max_lateral_speed = params_.max_lateral_speed;
   approach.own_speed_gain = params_.own_speed_gain;
-  return scenarios::kick_ball_towards(world_.field(), robot, ball, aim, speed, angle, approach);
+  return approach;
 }
 
 RobotCommand ScriptedTeam::keeper(const SeenRobot& robot) const {
@@ -244,8 +249,12 @@ RobotCommand ScriptedTeam::keeper(const SeenRobot& robot) const {
     const GameSituation s = world_.situation();
     const bool play = s == GameSituation::kRunning || s == GameSituation::kOurFreeKick;
     if (play && field.in_defense_area(side, ball.position) &&
-        ball.velocity.norm() < kKeeperClearSpeed) {
-      return kick_ball_towards(robot, ball.position, world_.opponent_goal(), params_.kick_speed);
+        ball.velocity.norm() < kKeeperClearSpeed && may_touch_ball(robot.id.id)) {
+      // The keeper's approach may stay in its defense area: that is where the ball lies.
+      KickApproach approach = kick_approach();
+      approach.defense_margin.reset();
+      return scenarios::kick_ball_towards(field, robot, ball.position, world_.opponent_goal(),
+                                          params_.kick_speed, 0.0, approach);
     }
     // Covering the goal: on the line from the ball to the goal centre, or, for a ball on its
     // way to the goal, where it crosses the keeper's line.
@@ -322,7 +331,15 @@ void ScriptedTeam::decide(TeamCommand& command) {
   }
   taker_ = closest != nullptr ? closest->id.id : kNoRobot;
 
-  track_kicker(closest);
+  // Our free kick in our defense area is the keeper's (field robots keep out of the area).
+  const SeenRobot* kicker = closest;
+  if (situation == GameSituation::kOurFreeKick &&
+      world_.field().in_defense_area(side, ball)) {
+    for (const SeenRobot& r : robots) {
+      if (r.id.id == keeper_id) kicker = &r;
+    }
+  }
+  track_kicker(kicker);
   if (situation == GameSituation::kRunning) {
     field_robots_.clear();
     for (const SeenRobot& r : robots) {

@@ -79,6 +79,8 @@ class ScriptedTeam : public Controller {
   RobotCommand kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                  const Eigen::Vector2d& aim, double speed,
                                  double angle = 0.0) const;
+  /// The team's kick line-up (tolerances, motion, defense-area margin) for kick_ball_towards().
+  KickApproach kick_approach() const;
   /// Goes to `target` facing `heading` [rad] in running play, outside both defense areas.
   RobotCommand go_to(const SeenRobot& robot, Eigen::Vector2d target, double heading) const;
   /// Goes to `target` [m] at most at `speed` [m/s] facing the ball, inside the field and, out of
