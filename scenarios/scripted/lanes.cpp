@@ -18,6 +18,17 @@ double lane_clearance(const ObservedWorld& world, const Eigen::Vector2d& from,
   return clearance;
 }
 
+double own_lane_clearance(const ObservedWorld& world, const Eigen::Vector2d& from,
+                          const Eigen::Vector2d& to, std::uint32_t except) {
+  double clearance = std::numeric_limits<double>::infinity();
+  const Segment lane{from, to};
+  for (const SeenRobot& own : world.own_robots()) {
+    if (own.id.id == except) continue;
+    clearance = std::min(clearance, lane.distance_to(own.position));
+  }
+  return clearance;
+}
+
 Eigen::Vector2d open_goal_corner(const ObservedWorld& world, double inset) {
   const Eigen::Vector2d goal = world.opponent_goal();
   const double half = world.field().goal_width / 2.0 - inset;

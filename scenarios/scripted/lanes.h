@@ -2,6 +2,8 @@
 // lane, and the goal corner farthest from the opponent keeper.
 #pragma once
 
+#include <cstdint>
+
 #include <Eigen/Core>
 
 #include "scenarios/observed_world.h"
@@ -13,6 +15,11 @@ namespace susano::scenarios {
 /// infinity when there is none.
 double lane_clearance(const ObservedWorld& world, const Eigen::Vector2d& from,
                       const Eigen::Vector2d& to, double ignore_near_start = 0.0);
+
+/// As lane_clearance, for the own robots but `except` (the robot at the ball): a team mate in the
+/// way blocks a shot as well as an opponent does.
+double own_lane_clearance(const ObservedWorld& world, const Eigen::Vector2d& from,
+                          const Eigen::Vector2d& to, std::uint32_t except);
 
 /// Where to shoot at the opponent goal: `inset` [m] inside the post farther from the opponent
 /// robot nearest the goal centre (its keeper, most of the time).

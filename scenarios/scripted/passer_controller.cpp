@@ -32,6 +32,10 @@ constexpr double kKeeperZone = 0.5;
 constexpr double kSupportSpread = 0.8;
 // A holder waiting at a restart stands this far [m] behind the ball (not touching it).
 constexpr double kWaitBehind = 0.1;
+// A ball kicked ahead into space goes towards the goal turned by one of these angles [rad]
+// (the straightest first); a turn must open the lane by this much more [m] to be preferred.
+constexpr double kAdvanceTurns[] = {0.0, 0.4, -0.4, 0.8, -0.8, 1.2, -1.2};
+constexpr double kAdvanceClearanceStep = 0.2;
 // Support spots are tried at these fractions of the support distance ahead of the ball.
 constexpr double kSupportDepths[] = {-0.5, 0.3, 0.7, 1.0};
 
@@ -123,8 +127,9 @@ RobotCommand PasserController::play_ball(const SeenRobot& holder, bool may_wait)
   // Open: no opponent near the lane but in front of the goal, where only the keeper stands.
   const Eigen::Vector2d aim = open_goal_corner(world(), params_.shot_clearance);
   const Eigen::Vector2d lane_end = aim + (ball - aim).normalized() * kKeeperZone;
-  if ((ball - goal).norm() < params_.shoot_range &&
-      lane_clearance(world(), ball, lane_end, kIgnoreAtBall) > params_.shot_clearance) {
+  const double shot_lane = std::min(lane_clearance(world(), ball, lane_end, kIgnoreAtBall),
+                                    own_lane_clearance(world(), ball, lane_end, holder.id.id));
+  if ((ball - goal).norm() < params_.shoot_range && shot_lane > params_.shot_clearance) {
     receiver_ = kNobody;
     return kick_ball_towards(holder, ball, aim, params_.shot_speed);
   }
@@ -145,13 +150,34 @@ RobotCommand PasserController::play_ball(const SeenRobot& holder, bool may_wait)
     const Eigen::Vector2d direction = (goal - ball).normalized();
     return go_to(holder, ball - direction * (kBallOnFront + kWaitBehind), angle_of(direction));
   }
-  if (receiver == nullptr) {
-    return kick_ball_towards(holder, ball, goal, team_params().kick_speed);
-  }
+  if (receiver == nullptr) return advance(holder);
   const double length = (receiver->position - ball).norm();
   const double speed = std::min(world().ball_model().kick_speed_for(length, params_.receive_speed),
                                 params_.max_pass_speed);
   return kick_ball_towards(holder, ball, receiver->position, speed);
+}
+
+RobotCommand PasserController::advance(const SeenRobot& holder) const {
+  // Nobody to pass to and no shot: a soft kick into the open space towards the goal, which the
+  // team follows (rather than a hard kick at the goal, into whoever stands in front).
+  const FieldGeometry& field = world().field();
+  const Eigen::Vector2d ball = world().ball()->position;
+  const double towards_goal = angle_of(world().opponent_goal() - ball);
+  Eigen::Vector2d best = world().opponent_goal();
+  double best_clearance = -std::numeric_limits<double>::infinity();
+  for (const double turn : kAdvanceTurns) {
+    Eigen::Vector2d spot = ball + unit_vector(towards_goal + turn) * params_.advance_distance;
+    spot = field.field_area().clamp_inside(spot, field.max_robot_radius);
+    spot = outside_defense_areas(field, spot, team_params().defense_margin);
+    const double clearance = lane_clearance(world(), ball, spot, kIgnoreAtBall);
+    if (clearance > best_clearance + kAdvanceClearanceStep) {
+      best_clearance = clearance;
+      best = spot;
+    }
+  }
+  const double speed = world().ball_model().kick_speed_for((best - ball).norm(),
+                                                           params_.advance_arrival);
+  return kick_ball_towards(holder, ball, best, std::min(speed, params_.max_pass_speed));
 }
 
 RobotCommand PasserController::receive(const SeenRobot& robot) const {

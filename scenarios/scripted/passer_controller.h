@@ -26,6 +26,8 @@ struct PasserParams {
   double receive_dribbler_rpm = 3000;  // [rpm] the receiver's dribbler (absorbs the ball)
   double support_distance = 1.8;       // [m] supporting robots stand up to this far ahead
   double restart_patience = 2.0;       // [s] at a restart, wait this long for an open receiver
+  double advance_distance = 1.5;       // [m] with nobody open, the ball is kicked this far ahead
+  double advance_arrival = 0.5;        // [m/s] ... to arrive there this fast
 };
 
 class PasserController : public ScriptedTeam {
@@ -49,6 +51,8 @@ class PasserController : public ScriptedTeam {
   /// The best receiver for a pass from the ball, or kNobody.
   std::uint32_t choose_receiver(const SeenRobot& holder) const;
   RobotCommand receive(const SeenRobot& robot) const;
+  /// With nobody to pass to: a soft kick into the open space ahead.
+  RobotCommand advance(const SeenRobot& holder) const;
   /// A supporting robot's spot: ahead of the ball, in its own lane across the field.
   Eigen::Vector2d support_spot(const SeenRobot& robot) const;
   const SeenRobot* own_robot(std::uint32_t id) const;

@@ -126,6 +126,11 @@ void add_scripted_controllers(ControllerRegistry& registry) {
            "supporting robots stand up to this far ahead of the ball [m]", 0.0, kFieldScale},
           {"restart_patience", [](PasserParams& p) -> double& { return p.restart_patience; },
            "at a restart, wait this long for an open receiver [s]", 0.0, kLongTime},
+          {"advance_distance", [](PasserParams& p) -> double& { return p.advance_distance; },
+           "with nobody open, the ball is kicked this far ahead into space [m]", 0.1,
+           kFieldScale},
+          {"advance_arrival", [](PasserParams& p) -> double& { return p.advance_arrival; },
+           "... to arrive there this fast [m/s]", 0.0, kMaxKick},
       })));
 
   registry.add(entry<RunnerController, RunnerParams>(
