@@ -87,7 +87,15 @@ Eigen::Vector2d ScriptedTeam::clear_of_placement(const SeenRobot& robot,
     }
     const Eigen::Vector2d normal =
         away.norm() > 1e-6 ? Eigen::Vector2d(away.normalized()) : perpendicular(line.direction());
-    return closest + normal * clearance;
+    // On the robot's side of the line, unless that side is off the field (a line along the
+    // goal line or a touch line): then across it, rather than stuck against the wall beside it.
+    const Eigen::Vector2d beside = closest + normal * clearance;
+    const Eigen::Vector2d across = closest - normal * clearance;
+    const double margin = -world_.field().max_robot_radius;
+    if (!world_.field().in_field(beside, margin) && world_.field().in_field(across, margin)) {
+      return across;
+    }
+    return beside;
   }
   return target;
 }
