@@ -4,8 +4,17 @@
 #include <limits>
 
 #include "common/geometry.h"
+#include "scenarios/scripted/motion.h"
 
 namespace susano::scenarios {
+
+namespace {
+// Turns [rad] of the way ahead tried for open space, the straightest first; a turn must open the
+// lane by this much more [m] to be preferred; opponents this close [m] to the ball stand at it.
+constexpr double kAheadTurns[] = {0.0, 0.4, -0.4, 0.8, -0.8, 1.2, -1.2};
+constexpr double kAheadClearanceStep = 0.2;
+constexpr double kAtBall = 0.15;
+}  // namespace
 
 double lane_clearance(const ObservedWorld& world, const Eigen::Vector2d& from,
                       const Eigen::Vector2d& to, double ignore_near_start) {
@@ -27,6 +36,25 @@ double own_lane_clearance(const ObservedWorld& world, const Eigen::Vector2d& fro
     clearance = std::min(clearance, lane.distance_to(own.position));
   }
   return clearance;
+}
+
+Eigen::Vector2d open_space_ahead(const ObservedWorld& world, const Eigen::Vector2d& ball,
+                                 double distance, double defense_margin) {
+  const FieldGeometry& field = world.field();
+  const double towards_goal = angle_of(world.opponent_goal() - ball);
+  Eigen::Vector2d best = world.opponent_goal();
+  double best_clearance = -std::numeric_limits<double>::infinity();
+  for (const double turn : kAheadTurns) {
+    Eigen::Vector2d spot = ball + unit_vector(towards_goal + turn) * distance;
+    spot = field.field_area().clamp_inside(spot, field.max_robot_radius);
+    spot = outside_defense_areas(field, spot, defense_margin);
+    const double clearance = lane_clearance(world, ball, spot, kAtBall);
+    if (clearance > best_clearance + kAheadClearanceStep) {
+      best_clearance = clearance;
+      best = spot;
+    }
+  }
+  return best;
 }
 
 Eigen::Vector2d open_goal_corner(const ObservedWorld& world, double inset) {

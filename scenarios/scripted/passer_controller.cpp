@@ -32,10 +32,6 @@ constexpr double kKeeperZone = 0.5;
 constexpr double kSupportSpread = 0.8;
 // A holder waiting at a restart stands this far [m] behind the ball (not touching it).
 constexpr double kWaitBehind = 0.1;
-// A ball kicked ahead into space goes towards the goal turned by one of these angles [rad]
-// (the straightest first); a turn must open the lane by this much more [m] to be preferred.
-constexpr double kAdvanceTurns[] = {0.0, 0.4, -0.4, 0.8, -0.8, 1.2, -1.2};
-constexpr double kAdvanceClearanceStep = 0.2;
 // Support spots are tried at these fractions of the support distance ahead of the ball.
 constexpr double kSupportDepths[] = {-0.5, 0.3, 0.7, 1.0};
 
@@ -160,24 +156,12 @@ RobotCommand PasserController::play_ball(const SeenRobot& holder, bool may_wait)
 RobotCommand PasserController::advance(const SeenRobot& holder) const {
   // Nobody to pass to and no shot: a soft kick into the open space towards the goal, which the
   // team follows (rather than a hard kick at the goal, into whoever stands in front).
-  const FieldGeometry& field = world().field();
   const Eigen::Vector2d ball = world().ball()->position;
-  const double towards_goal = angle_of(world().opponent_goal() - ball);
-  Eigen::Vector2d best = world().opponent_goal();
-  double best_clearance = -std::numeric_limits<double>::infinity();
-  for (const double turn : kAdvanceTurns) {
-    Eigen::Vector2d spot = ball + unit_vector(towards_goal + turn) * params_.advance_distance;
-    spot = field.field_area().clamp_inside(spot, field.max_robot_radius);
-    spot = outside_defense_areas(field, spot, team_params().defense_margin);
-    const double clearance = lane_clearance(world(), ball, spot, kIgnoreAtBall);
-    if (clearance > best_clearance + kAdvanceClearanceStep) {
-      best_clearance = clearance;
-      best = spot;
-    }
-  }
-  const double speed = world().ball_model().kick_speed_for((best - ball).norm(),
-                                                           params_.advance_arrival);
-  return kick_ball_towards(holder, ball, best, std::min(speed, params_.max_pass_speed));
+  const Eigen::Vector2d spot =
+      open_space_ahead(world(), ball, params_.advance_distance, team_params().defense_margin);
+  const double speed =
+      world().ball_model().kick_speed_for((spot - ball).norm(), params_.advance_arrival);
+  return kick_ball_towards(holder, ball, spot, std::min(speed, params_.max_pass_speed));
 }
 
 RobotCommand PasserController::receive(const SeenRobot& robot) const {
