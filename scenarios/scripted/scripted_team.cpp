@@ -35,6 +35,8 @@ constexpr double kSpreadAngle = 0.5;
 // it crosses the keeper's line no further than this [m] outside the posts.
 constexpr double kKeeperReactSpeed = 0.5;
 constexpr double kKeeperReach = 0.3;
+// A ball slower than this [m/s] is at rest for a kick's approach.
+constexpr double kBallAtRest = 0.2;
 // A slow ball [m/s] in our defense area is the keeper's to clear.
 constexpr double kKeeperClearSpeed = 0.5;
 
@@ -228,8 +230,14 @@ Eigen::Vector2d ScriptedTeam::avoid_robots(const SeenRobot& robot,
 RobotCommand ScriptedTeam::kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                              const Eigen::Vector2d& aim, double speed,
                                              double angle) const {
-  return scenarios::kick_ball_towards(world_.field(), robot, ball, aim, speed, angle,
-                                      kick_approach());
+  KickApproach approach = kick_approach();
+  // Our free kick's ball is struck gently: a fast front can bounce it off before the kicker
+  // fires, and a ball pushed like that is in play without a kick.
+  if (world_.situation() == GameSituation::kOurFreeKick && world_.ball() &&
+      world_.ball()->velocity.norm() < kBallAtRest) {
+    approach.strike_speed = params_.strike_speed;
+  }
+  return scenarios::kick_ball_towards(world_.field(), robot, ball, aim, speed, angle, approach);
 }
 
 KickApproach ScriptedTeam::kick_approach() const {

@@ -21,6 +21,7 @@ struct ScriptedTeamParams {
   double approach_distance = 0.05;    // [m] gap behind the ball before the final approach
   double max_lateral_speed = 0.15;    // [m/s] across the kick line, for the final approach
   double own_speed_gain = 1.5;        // [1] a kick is softened by this times the robot's speed
+  double strike_speed = 0.8;          // [m/s] through a ball at rest, at most
   double alignment_tolerance = 0.08;  // [rad] heading error allowed for the final approach
   double lateral_tolerance = 0.03;    // [m] offset from the kick line allowed for the approach
   double stop_distance = 0.8;         // [m] from the ball during STOP (rules: 0.5 from the hull)

@@ -54,7 +54,9 @@ RobotCommand kick_ball_towards(const FieldGeometry& field, const SeenRobot& robo
   if (behind > 0.0 && lateral < approach.lateral_tolerance &&
       heading_error < approach.alignment_tolerance && settled) {
     // Lined up: drive through the ball with the kicker armed.
-    c.move = move_to(robot, ball + direction * kBallOnFront, heading, approach.motion);
+    MotionLimits strike = approach.motion;
+    strike.max_speed = std::min(strike.max_speed, approach.strike_speed);
+    c.move = move_to(robot, ball + direction * kBallOnFront, heading, strike);
     c.kick_speed = speed;
     c.kick_angle = angle;
     return c;

@@ -32,6 +32,9 @@ struct KickApproach {
   /// [1] a straight kick is softened by this many times the robot's own speed towards the aim
   /// (the ball leaves a moving front faster than the kicker alone would send it).
   double own_speed_gain = 1.0;
+  /// [m/s] lined up, the robot drives through the ball no faster than this: the kicker fires
+  /// while the ball touches its front, and a fast front bounces the ball off before it does.
+  double strike_speed = std::numeric_limits<double>::infinity();
 };
 
 /// Gets behind the ball on the line to `aim` and drives through it with the kicker armed at
