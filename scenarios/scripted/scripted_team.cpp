@@ -35,6 +35,9 @@ constexpr double kSpreadAngle = 0.5;
 // it crosses the keeper's line no further than this [m] outside the posts.
 constexpr double kKeeperReactSpeed = 0.5;
 constexpr double kKeeperReach = 0.3;
+// A change of the ball's velocity [m/s] from one tick to the next this large is a touch (rolling
+// friction takes 0.005 m/s a tick; the vision's velocity jitters by about 0.1 m/s).
+constexpr double kTouchVelocityJump = 0.4;
 // A ball slower than this [m/s] is at rest for a kick's approach.
 constexpr double kBallAtRest = 0.2;
 // A slow ball [m/s] in our defense area is the keeper's to clear.
@@ -483,20 +486,28 @@ void ScriptedTeam::track_kicker(const SeenRobot* taker) {
   const bool taking = situation == GameSituation::kOurKickoff ||
                       situation == GameSituation::kOurFreeKick;
   restart_taker_ = taking && taker != nullptr ? taker->id.id : kNoRobot;
-  if (kicker_ == kNoRobot || !world_.ball()) return;
-  // Another robot at the ball: it touched it, and the kicker may play again.
-  const Eigen::Vector2d ball = world_.ball()->position;
+  if (kicker_ == kNoRobot || !world_.ball()) {
+    if (world_.ball()) last_ball_velocity_ = world_.ball()->velocity;
+    return;
+  }
+  // Another robot touched the ball, and the kicker may play again: an own robot's feedback says
+  // so, or a robot is at the ball as its velocity jumps (a robot merely shadowing a rolling ball
+  // within the vision's noise has not touched it).
+  const SeenBall& seen = *world_.ball();
+  const Eigen::Vector2d ball = seen.position;
+  const bool jumped = (seen.velocity - last_ball_velocity_).norm() > kTouchVelocityJump;
+  last_ball_velocity_ = seen.velocity;
   const double touching =
       world_.field().max_robot_radius + world_.field().ball_radius + params_.touch_margin;
   for (const SeenRobot& r : world_.own_robots()) {
     if (r.id.id == kicker_) continue;
-    if ((r.position - ball).norm() < touching || world_.dribbler_contact(r.id.id)) {
+    if (world_.dribbler_contact(r.id.id) || (jumped && (r.position - ball).norm() < touching)) {
       kicker_ = kNoRobot;
       return;
     }
   }
   for (const SeenRobot& r : world_.opponents()) {
-    if ((r.position - ball).norm() < touching) {
+    if (jumped && (r.position - ball).norm() < touching) {
       kicker_ = kNoRobot;
       return;
     }

@@ -114,8 +114,9 @@ class ScriptedTeam : public Controller {
   static constexpr std::uint32_t kNoRobot = kMaxRobotId + 1;
   GameSituation previous_situation_ = GameSituation::kHalt;
   std::uint32_t restart_taker_ = kNoRobot;  // who took our kickoff or free kick last tick
-  std::uint32_t kicker_ = kNoRobot;
-  std::uint32_t taker_ = kNoRobot;  // who takes our restarts (the field robot nearest the ball)         // who must not touch the ball again yet
+  std::uint32_t kicker_ = kNoRobot;         // who must not touch the ball again yet
+  std::uint32_t taker_ = kNoRobot;          // who takes our restarts (nearest the ball)
+  Eigen::Vector2d last_ball_velocity_ = Eigen::Vector2d::Zero();  // [m/s] at the last tick
 };
 
 /// A velocity command for robot `id`.
