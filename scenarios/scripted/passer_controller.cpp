@@ -21,8 +21,11 @@ constexpr double kPassEndSpeed = 0.25;
 constexpr double kPassExtraTime = 1.0;
 // Opponents this close [m] to the ball stand at the kick point and do not block the lane.
 constexpr double kIgnoreAtBall = 0.15;
-// Forward progress [m] towards the opponent goal is worth this much lane clearance [m].
+// Forward progress [m] towards the opponent goal is worth this much lane clearance [m] ...
 constexpr double kProgressWeight = 0.5;
+// ... of which no more than this [m] counts: a lane this clear is open, and more does not make
+// a sideways pass better than one forward.
+constexpr double kUsefulClearance = 1.0;
 // The last stretch [m] of a shot lane, in front of the goal, is the keeper's: it does not count.
 constexpr double kKeeperZone = 0.5;
 // Support robots spread over this fraction of the field width.
@@ -102,7 +105,7 @@ std::uint32_t PasserController::choose_receiver(const SeenRobot& holder) const {
     const double clearance = lane_clearance(world(), ball, r.position, kIgnoreAtBall);
     if (clearance < params_.pass_clearance) continue;
     const double progress = (ball - goal).norm() - (r.position - goal).norm();
-    const double score = std::min(clearance, params_.max_pass) + kProgressWeight * progress;
+    const double score = std::min(clearance, kUsefulClearance) + kProgressWeight * progress;
     if (score > best_score) {
       best_score = score;
       best = r.id.id;
@@ -120,8 +123,9 @@ RobotCommand PasserController::play_ball(const SeenRobot& holder, bool may_wait)
   // Open: no opponent near the lane but in front of the goal, where only the keeper stands.
   const Eigen::Vector2d aim = open_goal_corner(world(), params_.shot_clearance);
   const Eigen::Vector2d lane_end = aim + (ball - aim).normalized() * kKeeperZone;
-  if ((ball - goal).norm() < params_.shoot_range &&
-      lane_clearance(world(), ball, lane_end, kIgnoreAtBall) > params_.shot_clearance) {
+  const double shot_lane = std::min(lane_clearance(world(), ball, lane_end, kIgnoreAtBall),
+                                    own_lane_clearance(world(), ball, lane_end, holder.id.id));
+  if ((ball - goal).norm() < params_.shoot_range && shot_lane > params_.shot_clearance) {
     receiver_ = kNobody;
     return kick_ball_towards(holder, ball, aim, params_.shot_speed);
   }
@@ -142,13 +146,22 @@ RobotCommand PasserController::play_ball(const SeenRobot& holder, bool may_wait)
     const Eigen::Vector2d direction = (goal - ball).normalized();
     return go_to(holder, ball - direction * (kBallOnFront + kWaitBehind), angle_of(direction));
   }
-  if (receiver == nullptr) {
-    return kick_ball_towards(holder, ball, goal, team_params().kick_speed);
-  }
+  if (receiver == nullptr) return advance(holder);
   const double length = (receiver->position - ball).norm();
   const double speed = std::min(world().ball_model().kick_speed_for(length, params_.receive_speed),
                                 params_.max_pass_speed);
   return kick_ball_towards(holder, ball, receiver->position, speed);
+}
+
+RobotCommand PasserController::advance(const SeenRobot& holder) const {
+  // Nobody to pass to and no shot: a soft kick into the open space towards the goal, which the
+  // team follows (rather than a hard kick at the goal, into whoever stands in front).
+  const Eigen::Vector2d ball = world().ball()->position;
+  const Eigen::Vector2d spot =
+      open_space_ahead(world(), ball, params_.advance_distance, team_params().defense_margin);
+  const double speed =
+      world().ball_model().kick_speed_for((spot - ball).norm(), params_.advance_arrival);
+  return kick_ball_towards(holder, ball, spot, std::min(speed, params_.max_pass_speed));
 }
 
 RobotCommand PasserController::receive(const SeenRobot& robot) const {
@@ -203,7 +216,7 @@ Eigen::Vector2d PasserController::support_spot(const SeenRobot& robot) const {
         std::clamp(ball.x() + their_side * depth * params_.support_distance, -x_room, x_room);
     const Eigen::Vector2d spot = away_from(ball, Eigen::Vector2d(x, y), params_.min_pass);
     const double clearance =
-        std::min(lane_clearance(world(), ball, spot, kIgnoreAtBall), params_.max_pass);
+        std::min(lane_clearance(world(), ball, spot, kIgnoreAtBall), kUsefulClearance);
     const double score = clearance + kProgressWeight * depth * params_.support_distance;
     if (score > best_clearance) {
       best_clearance = score;

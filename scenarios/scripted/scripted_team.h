@@ -19,6 +19,9 @@ namespace susano::scenarios {
 struct ScriptedTeamParams {
   double kick_speed = 5.0;            // [m/s] straight kick towards the goal (restarts, clears)
   double approach_distance = 0.05;    // [m] gap behind the ball before the final approach
+  double max_lateral_speed = 0.15;    // [m/s] across the kick line, for the final approach
+  double own_speed_gain = 1.5;        // [1] a kick is softened by this times the robot's speed
+  double strike_speed = 0.8;          // [m/s] through a ball at rest, at most
   double alignment_tolerance = 0.08;  // [rad] heading error allowed for the final approach
   double lateral_tolerance = 0.03;    // [m] offset from the kick line allowed for the approach
   double stop_distance = 0.8;         // [m] from the ball during STOP (rules: 0.5 from the hull)
@@ -33,6 +36,11 @@ struct ScriptedTeamParams {
   double placement_done_distance = 0.05;   // [m] ball to target (rules: 0.15)
   double placement_clearance = 0.15;       // [m] the placer backs off this far from the ball
   double tick_interval = 0.015;            // [s] between controller ticks (3 x 5 ms)
+  // After our kickoff or free kick the kicker keeps off the ball until another robot touched it
+  // (rules 8.2, double touch): it stands this far [m] from the ball, and a robot whose hull is
+  // this close [m] to the ball (vision noise included) counts as touching it.
+  double kicker_keep_off = 0.35;
+  double touch_margin = 0.02;
   MotionLimits motion;
 };
 
@@ -55,6 +63,12 @@ class ScriptedTeam : public Controller {
   /// Where a robot that does not take our free kick waits for it (default: `waiting`, a spot
   /// round the ball on our side).
   virtual RobotCommand support_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting);
+  /// False for the kicker of our last kickoff or free kick until another robot touched the ball
+  /// (rules 8.2): such a robot is not given to plan() or play_robot() but kept off the ball.
+  bool may_touch_ball(std::uint32_t id) const { return id != kicker_; }
+  /// Where a field robot waits for the opponent's free kick (default: `waiting`, a spot round
+  /// the ball on our side, at the STOP distance).
+  virtual RobotCommand defend_restart(const SeenRobot& robot, const Eigen::Vector2d& waiting);
   /// The strategy name to annotate ("chaser", "wall", ...).
   virtual std::string strategy() const { return name(); }
 
@@ -66,6 +80,8 @@ class ScriptedTeam : public Controller {
   RobotCommand kick_ball_towards(const SeenRobot& robot, const Eigen::Vector2d& ball,
                                  const Eigen::Vector2d& aim, double speed,
                                  double angle = 0.0) const;
+  /// The team's kick line-up (tolerances, motion, defense-area margin) for kick_ball_towards().
+  KickApproach kick_approach() const;
   /// Goes to `target` facing `heading` [rad] in running play, outside both defense areas.
   RobotCommand go_to(const SeenRobot& robot, Eigen::Vector2d target, double heading) const;
   /// Goes to `target` [m] at most at `speed` [m/s] facing the ball, inside the field and, out of
@@ -77,6 +93,10 @@ class ScriptedTeam : public Controller {
 
  private:
   void decide(TeamCommand& command);
+  void track_kicker(const SeenRobot* taker);
+  /// Where to head for on the way to `target` so as to walk round the nearest robot in the way.
+  Eigen::Vector2d avoid_robots(const SeenRobot& robot, const Eigen::Vector2d& target) const;
+  RobotCommand keep_off_ball(const SeenRobot& robot) const;
   RobotCommand place_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
                           const Eigen::Vector2d& target) const;
   RobotCommand pull_ball(const SeenRobot& robot, const Eigen::Vector2d& ball,
@@ -91,6 +111,12 @@ class ScriptedTeam : public Controller {
   std::array<GlobalVelocity, kMaxRobotId + 1> last_command_{};  // per robot id, last tick
   /// Where go_to sent each robot this tick, for the annotations (mutable: go_to is a query).
   mutable std::array<std::optional<Eigen::Vector2d>, kMaxRobotId + 1> targets_{};
+  static constexpr std::uint32_t kNoRobot = kMaxRobotId + 1;
+  GameSituation previous_situation_ = GameSituation::kHalt;
+  std::uint32_t restart_taker_ = kNoRobot;  // who took our kickoff or free kick last tick
+  std::uint32_t kicker_ = kNoRobot;         // who must not touch the ball again yet
+  std::uint32_t taker_ = kNoRobot;          // who takes our restarts (nearest the ball)
+  Eigen::Vector2d last_ball_velocity_ = Eigen::Vector2d::Zero();  // [m/s] at the last tick
 };
 
 /// A velocity command for robot `id`.
