@@ -111,6 +111,7 @@ void ObservedWorld::update(const Observation& observation) {
   const bool own_blue = own_color_ == TeamColor::kBlue;
   merge_robots(frames, own_blue, own_, dt);
   merge_robots(frames, !own_blue, opponents_, dt);
+  keep_allowed_robots(observation);
   if (count == 0) {
     // No camera sees the ball: one held by an own robot is hidden by it, on its front.
     const double arm = RobotSpecs{}.center_to_dribbler + field_.ball_radius;
@@ -121,6 +122,23 @@ void ObservedWorld::update(const Observation& observation) {
     }
   }
   update_situation(observation);
+}
+
+void ObservedWorld::keep_allowed_robots(const Observation& observation) {
+  // A card takes a robot off (rules 8.4: at most max_allowed_bots play); the match takes the
+  // highest id but the keeper's. Vision keeps showing it for a moment as it is carried off, and
+  // a command for it would be rejected: the team gives it up at once.
+  if (!observation.referee) return;
+  const Referee_TeamInfo& info = own_color_ == TeamColor::kBlue ? observation.referee->blue()
+                                                                : observation.referee->yellow();
+  if (!info.has_max_allowed_bots()) return;
+  const std::uint32_t keeper = info.goalkeeper();
+  while (own_.size() > info.max_allowed_bots()) {
+    auto leaving = std::find_if(own_.rbegin(), own_.rend(),
+                                [&](const SeenRobot& r) { return r.id.id != keeper; });
+    if (leaving == own_.rend()) leaving = own_.rbegin();
+    own_.erase(std::next(leaving).base());
+  }
 }
 
 void ObservedWorld::update_situation(const Observation& observation) {

@@ -91,6 +91,8 @@ class ObservedWorld {
   std::vector<SeenRobot> own_;
   std::vector<SeenRobot> opponents_;
   RefereeSituationTracker referee_;
+  /// Drops own robots beyond the referee's max_allowed_bots (the ones a card took off).
+  void keep_allowed_robots(const Observation& observation);
   GameSituation situation_ = GameSituation::kHalt;
   std::uint32_t command_counter_ = 0;
   std::optional<Eigen::Vector2d> ball_at_command_;  // where the ball was when the command came
