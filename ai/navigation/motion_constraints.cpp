@@ -1,7 +1,16 @@
 // The referee's situations turned into motion constraints (SSL rules 2026, sections 5 and 8).
 #include "ai/navigation/motion_constraints.h"
 
+#include <algorithm>
+
 namespace susano::ai {
+
+namespace {
+/// [m] a penalty's line behind the ball stays at least this far in front of the far defense
+/// area: a ball not yet at the penalty mark (it is still being brought there) must not send the
+/// robots into that defense area or behind its goal line (two robot widths and a margin).
+constexpr double kPenaltyLineRoom = 0.4;
+}  // namespace
 
 MotionConstraints rule_constraints(GameSituation situation, bool keeper, const WorldState& world,
                                    const RuleDistances& rules) {
@@ -33,12 +42,20 @@ MotionConstraints rule_constraints(GameSituation situation, bool keeper, const W
     case GameSituation::kOurPenaltyPrepare:
     case GameSituation::kOurPenalty:
       // Our kick at the opponent's goal (+x): stay behind the ball, towards our goal.
-      if (!keeper) c.max_x = ball.x() - rules.penalty_behind_distance;
+      if (!keeper) {
+        c.max_x = std::max(ball.x() - rules.penalty_behind_distance,
+                           -world.field.half_length() + world.field.defense_area_depth +
+                               kPenaltyLineRoom);
+      }
       break;
     case GameSituation::kTheirPenaltyPrepare:
     case GameSituation::kTheirPenalty:
       // Their kick at our goal (-x): stay behind the ball as they see it, towards theirs.
-      if (!keeper) c.min_x = ball.x() + rules.penalty_behind_distance;
+      if (!keeper) {
+        c.min_x = std::min(ball.x() + rules.penalty_behind_distance,
+                           world.field.half_length() - world.field.defense_area_depth -
+                               kPenaltyLineRoom);
+      }
       break;
     case GameSituation::kTheirPlacement:
       if (world.designated_position) {

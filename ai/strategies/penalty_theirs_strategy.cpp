@@ -13,6 +13,9 @@ namespace {
 constexpr double kKeeperLineOffset = 0.04;
 /// [m] kept between the keeper's side and a goal post.
 constexpr double kPostClearance = 0.03;
+/// [m] a line behind a ball far from the mark keeps its centres this far from the opponent's
+/// defense area (the robot's radius and a margin).
+constexpr double kLineAreaGap = 0.2;
 }  // namespace
 
 void PenaltyTheirsStrategy::plan(StrategyContext& context, TeamPlan& plan) {
@@ -33,8 +36,12 @@ void PenaltyTheirsStrategy::plan(StrategyContext& context, TeamPlan& plan) {
     plan.add(r.id, "Goalie", move_facing_ball(pc, spot), PlanOrder::kKeeper);
   }
   table_.clear();
-  const double x = ball.x() + context.params.rules.penalty_behind_distance +
-                   context.params.robot.radius + fp.penalty_extra_distance;
+  // A ball not yet at the mark would put the line in the opponent's defense area or behind
+  // its goal line: it stays in front of the area (the rules' constraints allow it there).
+  const double x = std::min(ball.x() + context.params.rules.penalty_behind_distance +
+                                context.params.robot.radius + fp.penalty_extra_distance,
+                            world.field.half_length() - world.field.defense_area_depth -
+                                kLineAreaGap);
   const int n = field_robot_count(context);
   for (int i = 0; i < n; ++i) {
     const Vec2 spot(x, (i - 0.5 * (n - 1)) * fp.line_spacing);

@@ -319,6 +319,25 @@ TEST_P(Situations, TheirPlacementKeepsOffTheLineFromBallToTarget) {
   EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
 }
 
+TEST_P(Situations, TheirPenaltyWithTheBallNotYetAtTheMarkKeepsOutOfTheGoal) {
+  Harness h(GetParam(), "still");
+  // The ball still at the far end (it is being brought to the mark): 1 m behind it would be
+  // behind the opponent's goal line; the robots stay on the field in front of its defense area
+  // (chaser seed 5 sent two into the opponent's goal, where they stayed, too close to the
+  // defense area, for the rest of the match).
+  h.place_ball(h.field().half_length() - 0.6, 0.3);
+  h.command(Referee_Command_STOP);
+  h.run(3.0);
+  h.command(Referee_Command_PREPARE_PENALTY_YELLOW);
+  h.run(6.0);
+  for (const sim::RobotState& robot : h.match.simulator().robots()) {
+    if (robot.id.team != TeamColor::kBlue) continue;
+    // In front of the far defense area (not in it, nor behind its goal line).
+    EXPECT_LT(robot.position.x(), h.field().half_length() - h.field().defense_area_depth)
+        << robot.id.id << " at " << robot.position.transpose();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Seeds, Situations, ::testing::Values(1u, 2u, 3u));
 
 }  // namespace
