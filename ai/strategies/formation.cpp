@@ -39,6 +39,9 @@ constexpr std::array<std::array<double, 2>, 9> kDefendSpots = {{{-0.3, 0.55},
                                                                 {0.1, -0.4}}};
 /// How much a supporter spot follows the ball along x (Susano's choice: a third).
 constexpr double kFollowBall = 0.33;
+/// [m] a supporter spot's centre keeps this far from a defense area: the rules' 0.2 m in STOP
+/// and free kicks, the robot's radius and a margin.
+constexpr double kSupporterAreaGap = 0.4;
 
 }  // namespace
 
@@ -74,7 +77,15 @@ Vec2 supporter_spot(const FieldGeometry& field, const Vec2& ball, int index, boo
                     const FormationParams& params) {
   const auto& spots = attacking ? kAttackSpots : kDefendSpots;
   const auto& s = spots[static_cast<std::size_t>(index) % spots.size()];
-  const Vec2 p(s[0] * field.half_length() + kFollowBall * ball.x(), s[1] * field.half_width());
+  Vec2 p(s[0] * field.half_length() + kFollowBall * ball.x(), s[1] * field.half_width());
+  // Following the ball, a spot on the centre line can reach into a defense area; it stays in
+  // front of it (the navigation would move it out by the nearest side, which can be the goal
+  // line, and the robot would end behind it or in the goal).
+  for (int side : {-1, 1}) {
+    const Rect area = field.defense_area_with_lines(side);
+    if (!area.contains(p, kSupporterAreaGap)) continue;
+    p.x() = side > 0 ? area.min.x() - kSupporterAreaGap : area.max.x() + kSupporterAreaGap;
+  }
   return inside_field(field, p, params.field_margin);
 }
 
