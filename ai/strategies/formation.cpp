@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
+#include "ai/navigation/navigation_geometry.h"
 #include "ai/plays/move_play.h"
 
 namespace susano::ai {
@@ -42,6 +44,46 @@ constexpr double kFollowBall = 0.33;
 /// [m] a supporter spot's centre keeps this far from a defense area: the rules' 0.2 m in STOP
 /// and free kicks, the robot's radius and a margin.
 constexpr double kSupporterAreaGap = 0.4;
+
+/// [m] spots out of a corridor lie this far beyond its clearance (beyond the planner's
+/// hysteresis margin of 0.02, so that the navigation does not move them again).
+constexpr double kCorridorExitExtra = 0.04;
+/// [m] between the spots tried along the corridor's sides.
+constexpr double kCorridorExitStep = 0.05;
+/// Spots tried on each half circle around the corridor's ends.
+constexpr int kCorridorEndSpots = 16;
+/// A robot inside the corridor weighs the way to its role's spot this much against the way
+/// out (the way out first: 2 s inside are a foul).
+constexpr double kCorridorRoleWeight = 0.25;
+/// [m] added to the cost of a spot whose straight way from the robot crosses the corridor.
+constexpr double kCorridorCrossingCost = 10.0;
+
+/// True where the navigation lets a field robot's centre stand: inside the walls, off both
+/// goals and both defense areas, with the navigation's margins.
+bool standable(const StrategyContext& context, const Vec2& p) {
+  const FieldGeometry& field = context.world.field;
+  const ObstacleParams& op = context.params.navigation.obstacles;
+  const double r = context.params.robot.radius;
+  const double wall = r + op.boundary_margin;
+  const AxisRectangle carpet = carpet_area(field);
+  if (!carpet.grown(-wall).contains(p)) return false;
+  for (int side : {-1, 1}) {
+    if (goal_area(field, side).grown(wall).contains(p)) return false;
+    if (defense_area(field, side).grown(r + op.rule_margin).contains(p)) return false;
+  }
+  return true;
+}
+
+/// Distance [m] between the segment from p to q and `s` (zero when they cross).
+double segment_segment_distance(const Vec2& p, const Vec2& q, const Segment& s) {
+  const auto cross = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const Vec2 d1 = q - p, d2 = s.b - s.a;
+  const double c1 = cross(d1, s.a - p), c2 = cross(d1, s.b - p);
+  const double c3 = cross(d2, p - s.a), c4 = cross(d2, q - s.a);
+  if (((c1 > 0.0) != (c2 > 0.0)) && ((c3 > 0.0) != (c4 > 0.0))) return 0.0;
+  const Segment pq{p, q};
+  return std::min({s.distance_to(p), s.distance_to(q), pq.distance_to(s.a), pq.distance_to(s.b)});
+}
 
 }  // namespace
 
@@ -89,6 +131,46 @@ Vec2 supporter_spot(const FieldGeometry& field, const Vec2& ball, int index, boo
   return inside_field(field, p, params.field_margin);
 }
 
+Vec2 outside_corridor(const StrategyContext& context, const Segment& corridor, double clearance,
+                      const Vec2& wanted, const Vec2& robot) {
+  const double radius = clearance + kCorridorExitExtra;
+  const bool robot_inside = corridor.distance_to(robot) < clearance;
+  if (!robot_inside && corridor.distance_to(wanted) >= clearance) return wanted;
+  const double length = corridor.length();
+  const Vec2 along = length > 1e-6 ? Vec2(corridor.direction()) : Vec2(1.0, 0.0);
+  const Vec2 across = perpendicular(along);
+  Vec2 best = wanted;
+  double best_cost = std::numeric_limits<double>::infinity();
+  const auto consider = [&](const Vec2& c) {
+    if (!standable(context, c)) return;
+    double cost;
+    if (robot_inside) {
+      cost = (c - robot).norm() + kCorridorRoleWeight * (c - wanted).norm();
+    } else {
+      cost = (c - wanted).norm();
+      if (segment_segment_distance(robot, c, corridor) < clearance) cost += kCorridorCrossingCost;
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = c;
+    }
+  };
+  const int steps = static_cast<int>(length / kCorridorExitStep);
+  for (int k = 0; k <= steps; ++k) {
+    const Vec2 on = corridor.a + std::min(k * kCorridorExitStep, length) * along;
+    consider(on + radius * across);
+    consider(on - radius * across);
+  }
+  // Around the ends: the half circles beyond a and beyond b.
+  for (int k = 1; k < kCorridorEndSpots; ++k) {
+    const double angle = kPi * k / kCorridorEndSpots;
+    const Vec2 out = std::cos(angle) * across + std::sin(angle) * along;
+    consider(corridor.b + radius * out);
+    consider(corridor.a - radius * out);
+  }
+  return best;
+}
+
 void add_formation_roles(RoleTable& table, const StrategyContext& context, const Vec2& ball,
                          int robots, const FormationShape& shape, int tier) {
   const FieldGeometry& field = context.world.field;
@@ -125,7 +207,14 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
     }
     const PlayContext pc = context.play_context(robot, c);
     const int role = table.role_of(static_cast<int>(i));
-    const Vec2 target = role >= 0 ? table.target(role) : robot.position;
+    Vec2 target = role >= 0 ? table.target(role) : robot.position;
+    if (keep_off && context.world.situation == GameSituation::kTheirPlacement) {
+      // Their placement: more than 2 s inside the corridor is a foul (rules 8.4.3); the
+      // navigation's clearance from the corridor to the robot's centre.
+      const double clearance = keep_off->distance + context.params.robot.radius +
+                               context.params.navigation.obstacles.rule_margin;
+      target = outside_corridor(context, keep_off->segment, clearance, target, robot.position);
+    }
     context.skills.begin(robot.id, "MovePos");
     plan.add(robot.id, "MovePos", move_facing_ball(pc, target));
   }

@@ -319,6 +319,26 @@ TEST_P(Situations, TheirPlacementKeepsOffTheLineFromBallToTarget) {
   EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
 }
 
+TEST_P(Situations, TheirPlacementAlongOurGoalLineLeavesTheCorridorOnTheFieldSide) {
+  Harness h(GetParam(), "still");
+  // The ball by our goal line beside the defense area, the target at the corner: the corridor
+  // runs along the goal line, with no room for a robot between it and the wall; robots in it
+  // must leave towards the field (as ai vs ai seed 5 showed, they were sent behind the goal
+  // line and stayed in it).
+  h.place_ball(-4.35, 1.3);
+  h.run(4.0);
+  const Vec2 target(-4.3, 2.8);
+  const double r = AiParams{}.robot.radius;
+  h.command(Referee_Command_BALL_PLACEMENT_YELLOW, target);
+  h.run(kGrace);
+  h.run_checking(4.0, [&](const sim::RobotState& robot) {
+    if (robot.id.id == h.keeper()) return;
+    const double side = Segment{h.ball(), target}.distance_to(robot.position) - r;
+    EXPECT_GE(side, 0.5 - 0.02) << robot.id.id << " at " << robot.position.transpose();
+  });
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
 TEST_P(Situations, TheirPenaltyWithTheBallNotYetAtTheMarkKeepsOutOfTheGoal) {
   Harness h(GetParam(), "still");
   // The ball still at the far end (it is being brought to the mark): 1 m behind it would be
