@@ -13,6 +13,8 @@ constexpr double kTrapExitFraction = 0.7;
 constexpr double kPlacementNear = 0.05;
 /// [m] a placer waits this much beyond the rules' 0.5 m from the ball (control errors).
 constexpr double kParkMargin = 0.1;
+/// [m] a waiting spot this much nearer the ball than meant moves (less is the control's error).
+constexpr double kParkTolerance = 0.03;
 /// [rad] a waiting spot beyond the walls or in a goal turns round the ball in these steps, at
 /// most this many (half a turn).
 constexpr double kParkStep = 0.26;
@@ -110,8 +112,18 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
   const PlayContext pc = context.play_context(robot, c);
   BallTacticResult r;
   r.tactic = "PlaceBall";
+  const double park_distance =
+      context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin;
   if (s.placed) {
-    // Placed: wait clear of the ball, facing it, without touching it on the way.
+    // Placed: wait clear of the ball, facing it, without touching it on the way. The spot was
+    // taken from the ball where the play let go of it; a ball seen closer since (it rolled on,
+    // or was seen off while hidden by the robot) moves the spot away with it, or the referee
+    // never sees the placement done (rules 5.2).
+    const Vec2 off = s.park - context.world.ball.position;
+    if (!context.world.our_free_kick_next && off.norm() > kPlacementNear &&
+        off.norm() < park_distance - kParkTolerance) {
+      s.park = context.world.ball.position + park_distance * off.normalized();
+    }
     MotionConstraints away = c;
     away.avoid_ball = true;
     r.command = move_facing_ball(context.play_context(robot, away), s.park);
@@ -141,8 +153,7 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
       const Vec2 away = robot.position - ball;
       const double n = away.norm();
       const Vec2 dir = n > kPlacementNear ? Vec2(away / n) : Vec2(-1.0, 0.0);
-      const double distance =
-          context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin;
+      const double distance = park_distance;
       const double room = context.params.robot.radius + kParkMargin;
       const Rect area = world.field.playing_area();
       const auto free = [&](const Vec2& p) {
