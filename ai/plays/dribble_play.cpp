@@ -31,6 +31,9 @@ constexpr double kWallExtra = 0.05;
 constexpr double kApproachStep = 0.26;
 /// ... at most this many (a right angle) before the robot faces the wall instead.
 constexpr int kApproachSteps = 6;
+/// [m] the room behind the ball the last approach direction may lack, and any other must have
+/// beyond it (a few times the vision's noise on a ball).
+constexpr double kApproachHysteresis = 0.01;
 /// [m] the robot backs away this far beyond release_distance (it stops short by its arrival
 /// tolerance and the vision's noise).
 constexpr double kReleaseExtra = 0.03;
@@ -59,6 +62,8 @@ void DribblePlay::reset() {
   stall_anchor_ = Vec2::Zero();
   stall_since_ = 0.0;
   approaching_ = false;
+  has_approach_ = false;
+  approach_ = Vec2::Zero();
   heading_ = 0.0;
   cap_ = 0.0;
   released_at_ = 0.0;
@@ -90,8 +95,17 @@ PlayCommand DribblePlay::grab(const PlayContext& context, const TrackedBall& bal
   const bool near_wall = wall_distance < params_.wall_clearance;
   // Room to line up behind the ball in direction `dir`: inside the walls and clear of both
   // goals (a ball behind the goal line next to a goal).
-  const double clearance = specs.radius + params_.grab_standoff;
+  // The last tick's direction needs a little less room, any other a little more: a ball near
+  // a wall, whose room for a direction comes and goes with the vision's noise, would otherwise
+  // switch the approach every few ticks and the robot never lines up.
+  const auto clearance_for = [&](const Vec2& dir) {
+    const double clearance = specs.radius + params_.grab_standoff;
+    if (!has_approach_) return clearance;
+    return dir.dot(approach_) > std::cos(0.5 * kApproachStep) ? clearance - kApproachHysteresis
+                                                               : clearance + kApproachHysteresis;
+  };
   const auto room_behind = [&](const Vec2& dir) {
+    const double clearance = clearance_for(dir);
     const Vec2 standoff_point = ball.position - (arm + params_.grab_standoff) * dir;
     if (!area.contains(standoff_point, -clearance)) return false;
     for (int side : {-1, 1}) {
@@ -127,6 +141,8 @@ PlayCommand DribblePlay::grab(const PlayContext& context, const TrackedBall& bal
     const Vec2 towards_wall = ball.position - inside;
     if (towards_wall.norm() > kMinDirection) d = towards_wall.normalized();
   }
+  approach_ = d;
+  has_approach_ = true;
   const double heading = angle_of(d);
   const Vec2 rel = robot.position - ball.position;
   const double lateral = std::abs(rel.dot(perpendicular(d)));

@@ -95,6 +95,8 @@ class DribblePlay {
   Vec2 stall_anchor_ = Vec2::Zero();  // [m] where the robot was when it last moved
   double stall_since_ = 0.0;          // [s] since when it has not moved
   bool approaching_ = false;          // lined up, driving onto the ball
+  bool has_approach_ = false;         // approach_ is set
+  Vec2 approach_ = Vec2::Zero();      // the direction the ball was last taken from (unit)
   double heading_ = 0.0;              // [rad] the heading commanded while carrying
   double cap_ = 0.0;                  // [m/s] the speed allowed while carrying
   double released_at_ = 0.0;          // [s] when the dribbler was switched off

@@ -272,7 +272,10 @@ TEST_P(Situations, OurPlacementBringsTheBallWithinTolerance) {
                         {Vec2(2.95, -3.02), Vec2(2.94, -2.8)},
                         {Vec2(4.55, 0.694), Vec2(4.3, 2.8)},
                         {Vec2(-4.57, -0.742), Vec2(-3.5, -2.8)},
-                        {Vec2(-4.7, -3.2), Vec2(-4.3, -2.8)}};
+                        {Vec2(-4.7, -3.2), Vec2(-4.3, -2.8)},
+                        // Against the wall, the target aside: the room to take the ball at a
+                        // slant comes and goes with the vision's noise (ai vs ai seed 1).
+                        {Vec2(0.16, 3.27), Vec2(-0.47, 2.8)}};
   for (const Case& c : cases) {
     Harness h(GetParam(), "still");
     h.place_ball(c.ball.x(), c.ball.y());
