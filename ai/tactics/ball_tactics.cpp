@@ -13,6 +13,9 @@ constexpr double kTrapExitFraction = 0.7;
 constexpr double kPlacementNear = 0.05;
 /// [m] a placer waits this much beyond the rules' 0.5 m from the ball (control errors).
 constexpr double kParkMargin = 0.1;
+/// [m] a waiting spot keeps this far from the centres of our other robots: two radii, the
+/// navigation's robot margin and room for the control's errors.
+constexpr double kParkMateClearance = 0.35;
 /// [m] a waiting spot this much nearer the ball than meant moves (less is the control's error).
 constexpr double kParkTolerance = 0.03;
 /// [rad] a waiting spot beyond the walls or in a goal turns round the ball in these steps, at
@@ -156,9 +159,18 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
       const double distance = park_distance;
       const double room = context.params.robot.radius + kParkMargin;
       const Rect area = world.field.playing_area();
+      // Clear of the team mates too: a formation robot often stands just there (the wall
+      // spot lies 0.7 m from the target towards our goal), and the navigation would move the
+      // spot off it, towards the ball (ai vs idle seed 1: 0.57 m, the placement failed).
+      const auto clear_of_mates = [&](const Vec2& p) {
+        for (const TrackedRobot& o : world.ours) {
+          if (o.id != robot.id && (o.position - p).norm() < kParkMateClearance) return false;
+        }
+        return true;
+      };
       const auto free = [&](const Vec2& p) {
         return area.contains(p, -room) && world.field.goal(-1).signed_distance(p) > room &&
-               world.field.goal(1).signed_distance(p) > room;
+               world.field.goal(1).signed_distance(p) > room && clear_of_mates(p);
       };
       s.park = ball + distance * dir;
       for (int k = 1; k <= kParkSteps && !free(s.park); ++k) {
