@@ -13,6 +13,11 @@ constexpr double kTrapExitFraction = 0.7;
 constexpr double kPlacementNear = 0.05;
 /// [m] a placer waits this much beyond the rules' 0.5 m from the ball (control errors).
 constexpr double kParkMargin = 0.1;
+/// [m] a waiting spot keeps this far from the centres of our other robots: two radii, the
+/// navigation's robot margin and room for the control's errors.
+constexpr double kParkMateClearance = 0.35;
+/// [m] a waiting spot this much nearer the ball than meant moves (less is the control's error).
+constexpr double kParkTolerance = 0.03;
 /// [rad] a waiting spot beyond the walls or in a goal turns round the ball in these steps, at
 /// most this many (half a turn).
 constexpr double kParkStep = 0.26;
@@ -110,8 +115,18 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
   const PlayContext pc = context.play_context(robot, c);
   BallTacticResult r;
   r.tactic = "PlaceBall";
+  const double park_distance =
+      context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin;
   if (s.placed) {
-    // Placed: wait clear of the ball, facing it, without touching it on the way.
+    // Placed: wait clear of the ball, facing it, without touching it on the way. The spot was
+    // taken from the ball where the play let go of it; a ball seen closer since (it rolled on,
+    // or was seen off while hidden by the robot) moves the spot away with it, or the referee
+    // never sees the placement done (rules 5.2).
+    const Vec2 off = s.park - context.world.ball.position;
+    if (!context.world.our_free_kick_next && off.norm() > kPlacementNear &&
+        off.norm() < park_distance - kParkTolerance) {
+      s.park = context.world.ball.position + park_distance * off.normalized();
+    }
     MotionConstraints away = c;
     away.avoid_ball = true;
     r.command = move_facing_ball(context.play_context(robot, away), s.park);
@@ -141,13 +156,21 @@ BallTacticResult place_ball(StrategyContext& context, const TrackedRobot& robot,
       const Vec2 away = robot.position - ball;
       const double n = away.norm();
       const Vec2 dir = n > kPlacementNear ? Vec2(away / n) : Vec2(-1.0, 0.0);
-      const double distance =
-          context.params.rules.stop_ball_distance + context.params.robot.radius + kParkMargin;
+      const double distance = park_distance;
       const double room = context.params.robot.radius + kParkMargin;
       const Rect area = world.field.playing_area();
+      // Clear of the team mates too: a formation robot often stands just there (the wall
+      // spot lies 0.7 m from the target towards our goal), and the navigation would move the
+      // spot off it, towards the ball (ai vs idle seed 1: 0.57 m, the placement failed).
+      const auto clear_of_mates = [&](const Vec2& p) {
+        for (const TrackedRobot& o : world.ours) {
+          if (o.id != robot.id && (o.position - p).norm() < kParkMateClearance) return false;
+        }
+        return true;
+      };
       const auto free = [&](const Vec2& p) {
         return area.contains(p, -room) && world.field.goal(-1).signed_distance(p) > room &&
-               world.field.goal(1).signed_distance(p) > room;
+               world.field.goal(1).signed_distance(p) > room && clear_of_mates(p);
       };
       s.park = ball + distance * dir;
       for (int k = 1; k <= kParkSteps && !free(s.park); ++k) {

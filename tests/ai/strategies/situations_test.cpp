@@ -272,7 +272,10 @@ TEST_P(Situations, OurPlacementBringsTheBallWithinTolerance) {
                         {Vec2(2.95, -3.02), Vec2(2.94, -2.8)},
                         {Vec2(4.55, 0.694), Vec2(4.3, 2.8)},
                         {Vec2(-4.57, -0.742), Vec2(-3.5, -2.8)},
-                        {Vec2(-4.7, -3.2), Vec2(-4.3, -2.8)}};
+                        {Vec2(-4.7, -3.2), Vec2(-4.3, -2.8)},
+                        // Against the wall, the target aside: the room to take the ball at a
+                        // slant comes and goes with the vision's noise (ai vs ai seed 1).
+                        {Vec2(0.16, 3.27), Vec2(-0.47, 2.8)}};
   for (const Case& c : cases) {
     Harness h(GetParam(), "still");
     h.place_ball(c.ball.x(), c.ball.y());
@@ -317,6 +320,45 @@ TEST_P(Situations, TheirPlacementKeepsOffTheLineFromBallToTarget) {
   });
   std::printf("closest robot side to the placement line: %.3f m\n", closest);
   EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
+TEST_P(Situations, TheirPlacementAlongOurGoalLineLeavesTheCorridorOnTheFieldSide) {
+  Harness h(GetParam(), "still");
+  // The ball by our goal line beside the defense area, the target at the corner: the corridor
+  // runs along the goal line, with no room for a robot between it and the wall; robots in it
+  // must leave towards the field (as ai vs ai seed 5 showed, they were sent behind the goal
+  // line and stayed in it).
+  h.place_ball(-4.35, 1.3);
+  h.run(4.0);
+  const Vec2 target(-4.3, 2.8);
+  const double r = AiParams{}.robot.radius;
+  h.command(Referee_Command_BALL_PLACEMENT_YELLOW, target);
+  h.run(kGrace);
+  h.run_checking(4.0, [&](const sim::RobotState& robot) {
+    if (robot.id.id == h.keeper()) return;
+    const double side = Segment{h.ball(), target}.distance_to(robot.position) - r;
+    EXPECT_GE(side, 0.5 - 0.02) << robot.id.id << " at " << robot.position.transpose();
+  });
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
+TEST_P(Situations, TheirPenaltyWithTheBallNotYetAtTheMarkKeepsOutOfTheGoal) {
+  Harness h(GetParam(), "still");
+  // The ball still at the far end (it is being brought to the mark): 1 m behind it would be
+  // behind the opponent's goal line; the robots stay on the field in front of its defense area
+  // (chaser seed 5 sent two into the opponent's goal, where they stayed, too close to the
+  // defense area, for the rest of the match).
+  h.place_ball(h.field().half_length() - 0.6, 0.3);
+  h.command(Referee_Command_STOP);
+  h.run(3.0);
+  h.command(Referee_Command_PREPARE_PENALTY_YELLOW);
+  h.run(6.0);
+  for (const sim::RobotState& robot : h.match.simulator().robots()) {
+    if (robot.id.team != TeamColor::kBlue) continue;
+    // In front of the far defense area (not in it, nor behind its goal line).
+    EXPECT_LT(robot.position.x(), h.field().half_length() - h.field().defense_area_depth)
+        << robot.id.id << " at " << robot.position.transpose();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Situations, ::testing::Values(1u, 2u, 3u));
