@@ -26,41 +26,6 @@ bool usable(const BangBangLimits& l) {
   return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
 }
 
-/// Time to cover s >= 0 from speed 0 <= v0 <= v_m (towards the target) when stopping distance
-/// v0^2 / (2 a_b) <= s: speed up to the peak speed, cruise if the peak is capped, brake.
-double speed_up_then_brake(double s, double v0, const BangBangLimits& l) {
-  const double a_u = l.acc_speedup;
-  const double a_b = l.acc_brake;
-  const double v_m = l.max_speed;
-  // Triangle: (v_p^2 - v0^2) / (2 a_u) + v_p^2 / (2 a_b) = s.
-  const double v_peak = std::sqrt((2.0 * a_u * a_b * s + a_b * v0 * v0) / (a_u + a_b));
-  if (v_peak <= v_m) return (v_peak - v0) / a_u + v_peak / a_b;
-  // Trapezoid: speed up to v_m, cruise, brake.
-  const double d_up = (v_m * v_m - v0 * v0) / (2.0 * a_u);
-  const double d_brake = v_m * v_m / (2.0 * a_b);
-  return (v_m - v0) / a_u + v_m / a_b + std::max(0.0, s - d_up - d_brake) / v_m;
-}
-
-/// Time for s >= 0 from v0 >= 0 (towards the target), limits usable.
-double towards(double s, double v0, const BangBangLimits& l) {
-  const double a_b = l.acc_brake;
-  const double v_m = l.max_speed;
-  const double d_stop = v0 * v0 / (2.0 * a_b);
-  if (d_stop >= s) {
-    // Too fast to stop in time: brake at once, overshoot by d_stop - s, come back from rest.
-    const double back = d_stop - s;
-    return v0 / a_b + (back > 0.0 ? speed_up_then_brake(back, 0.0, l) : 0.0);
-  }
-  if (v0 > v_m) {
-    // Above the speed cap: brake to v_m, cruise, brake to rest on the point. Stopping from v0
-    // fits in s, so stopping from v_m after the slow-down fits in the rest.
-    const double d_slow = (v0 * v0 - v_m * v_m) / (2.0 * a_b);
-    const double d_brake = v_m * v_m / (2.0 * a_b);
-    return (v0 - v_m) / a_b + std::max(0.0, s - d_slow - d_brake) / v_m + v_m / a_b;
-  }
-  return speed_up_then_brake(s, v0, l);
-}
-
 BangBangLimits scaled(const BangBangLimits& l, double factor) {
   return {l.acc_speedup * factor, l.acc_brake * factor, l.max_speed * factor};
 }
@@ -83,9 +48,9 @@ double bang_bang_time(double distance, double initial_speed_along, const BangBan
   if (v0 < 0.0) {
     // Moving away: brake to rest first, which adds the braking distance to the way back.
     const double t_brake = -v0 / limits.acc_brake;
-    return t_brake + towards(s + v0 * v0 / (2.0 * limits.acc_brake), 0.0, limits);
+    return t_brake + bang_bang_time_ahead(s + v0 * v0 / (2.0 * limits.acc_brake), 0.0, limits);
   }
-  return towards(s, v0, limits);
+  return bang_bang_time_ahead(s, v0, limits);
 }
 
 double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits) {

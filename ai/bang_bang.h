@@ -2,6 +2,9 @@
 // under its acceleration, braking and speed limits: the robot side of interception.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/geometry.h"
 #include "common/robot_specs.h"
 
@@ -26,6 +29,39 @@ BangBangLimits bang_bang_limits(const RobotLimits& limits);
 /// 0 when already there at rest; +infinity when a limit is not positive (or not finite) and
 /// there is somewhere to go; non-finite inputs count as 0.
 double bang_bang_time(double distance, double initial_speed_along, const BangBangLimits& limits);
+/// Time [s] to cover `s` >= 0 [m] from `v0` >= 0 [m/s] (towards the target) with usable limits
+/// (all positive and finite): the closed form at the core of bang_bang_time, inline because the
+/// split searches of two-axis motion call it thousands of times a tick. Symbols: a_u speed-up,
+/// a_b braking, v_m max speed.
+inline double bang_bang_time_ahead(double s, double v0, const BangBangLimits& l) {
+  const double a_u = l.acc_speedup;
+  const double a_b = l.acc_brake;
+  const double v_m = l.max_speed;
+  // From speed 0 <= w <= v_m with the stopping distance within d: speed up to the peak speed,
+  // cruise if the peak is capped, brake. Triangle: (v_p^2 - w^2) / (2 a_u) + v_p^2 / (2 a_b) = d.
+  const auto speed_up_then_brake = [&](double d, double w) {
+    const double v_peak = std::sqrt((2.0 * a_u * a_b * d + a_b * w * w) / (a_u + a_b));
+    if (v_peak <= v_m) return (v_peak - w) / a_u + v_peak / a_b;
+    // Trapezoid: speed up to v_m, cruise, brake.
+    const double d_up = (v_m * v_m - w * w) / (2.0 * a_u);
+    const double d_brake = v_m * v_m / (2.0 * a_b);
+    return (v_m - w) / a_u + v_m / a_b + std::max(0.0, d - d_up - d_brake) / v_m;
+  };
+  const double d_stop = v0 * v0 / (2.0 * a_b);
+  if (d_stop >= s) {
+    // Too fast to stop in time: brake at once, overshoot by d_stop - s, come back from rest.
+    const double back = d_stop - s;
+    return v0 / a_b + (back > 0.0 ? speed_up_then_brake(back, 0.0) : 0.0);
+  }
+  if (v0 > v_m) {
+    // Above the speed cap: brake to v_m, cruise, brake to rest on the point. Stopping from v0
+    // fits in s, so stopping from v_m after the slow-down fits in the rest.
+    const double d_slow = (v0 * v0 - v_m * v_m) / (2.0 * a_b);
+    const double d_brake = v_m * v_m / (2.0 * a_b);
+    return (v0 - v_m) / a_b + std::max(0.0, s - d_slow - d_brake) / v_m + v_m / a_b;
+  }
+  return speed_up_then_brake(s, v0);
+}
 /// The same with a robot's translational limits.
 double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits);
 

@@ -20,15 +20,6 @@ bool usable(const BangBangLimits& l) {
   return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
 }
 
-/// The deceleration [m/s^2] that stops `speed` [m/s] (towards the target) exactly on a target
-/// `distance` [m] ahead, when braking at `nominal` would overshoot and that deceleration is at
-/// most `emergency`; 0 otherwise.
-double emergency_deceleration(double distance, double speed, double nominal, double emergency) {
-  if (!(emergency > nominal) || !(speed > 0.0) || !(distance > 0.0)) return 0.0;
-  const double needed = speed * speed / (2.0 * distance);
-  return needed >= nominal && needed <= emergency ? needed : 0.0;
-}
-
 }  // namespace
 
 double Trajectory1D::time(double s0, double v0, double s1, const BangBangLimits& limits,

@@ -9,6 +9,16 @@
 
 namespace susano::ai {
 
+/// The deceleration [m/s^2] that stops `speed` [m/s] (towards the target) exactly on a target
+/// `distance` [m] ahead, when braking at `nominal` would overshoot and that deceleration is at
+/// most `emergency`; 0 otherwise (see Trajectory1D::plan).
+inline double emergency_deceleration(double distance, double speed, double nominal,
+                                     double emergency) {
+  if (!(emergency > nominal) || !(speed > 0.0) || !(distance > 0.0)) return 0.0;
+  const double needed = speed * speed / (2.0 * distance);
+  return needed >= nominal && needed <= emergency ? needed : 0.0;
+}
+
 /// One axis of motion: up to four phases of constant acceleration, then rest at the target.
 class Trajectory1D {
  public:

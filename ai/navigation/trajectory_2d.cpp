@@ -25,6 +25,51 @@ double finite_or_zero(double x) {
   return std::isfinite(x) ? x : 0.0;
 }
 
+bool usable(const BangBangLimits& l) {
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
+}
+
+/// One axis of the split search: Trajectory1D::time(s0, v0, s1, limits, emergency) for the
+/// limits' share of each step, the same arithmetic with what does not depend on the share done
+/// once (the search calls it a dozen times per plan, the planner hundreds of plans per tick).
+class SplitAxis {
+ public:
+  SplitAxis(double s0, double v0, double s1)
+      : distance_(std::abs(s1 - s0)), speed_((s1 >= s0 ? 1.0 : -1.0) * v0) {
+    // bang_bang_time's frame: the distance as a finite number, the target ahead.
+    s_ = finite_or_zero(s1 - s0);
+    v_ = v0;
+    if (s_ < 0.0) {
+      s_ = -s_;
+      v_ = -v_;
+    }
+  }
+
+  /// The time [s] under `limits` (already scaled to the share) and `emergency` [m/s^2].
+  double time(const BangBangLimits& limits, double emergency) const {
+    const bool ok = usable(limits);
+    if (ok) {
+      const double a = emergency_deceleration(distance_, speed_, limits.acc_brake, emergency);
+      if (a > 0.0) return speed_ / a;
+    }
+    if (s_ == 0.0 && v_ == 0.0) return 0.0;
+    if (!ok) return std::numeric_limits<double>::infinity();
+    if (v_ < 0.0) {
+      // Moving away: brake to rest first, which adds the braking distance to the way back.
+      const double t_brake = -v_ / limits.acc_brake;
+      return t_brake + bang_bang_time_ahead(s_ + v_ * v_ / (2.0 * limits.acc_brake), 0.0, limits);
+    }
+    return bang_bang_time_ahead(s_, v_, limits);
+  }
+
+ private:
+  double distance_;  // [m] |s1 - s0| (Trajectory1D::time's frame)
+  double speed_;     // [m/s] towards the target
+  double s_ = 0.0;   // [m] (bang_bang_time's frame)
+  double v_ = 0.0;   // [m/s]
+};
+
 }  // namespace
 
 Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
@@ -50,10 +95,12 @@ Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
     // rest and a good first guess otherwise; then bisection until both ends of the bracket are
     // finite, and regula falsi (Illinois) on them. The split with the smallest max(t_x, t_y)
     // seen wins.
+    const SplitAxis axis_x(x0, vx, x1);
+    const SplitAxis axis_y(y0, vy, y1);
     const auto times = [&](double c, double& tx, double& ty) {
       const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-      tx = Trajectory1D::time(x0, vx, x1, scaled(limits, c), emergency_brake * c);
-      ty = Trajectory1D::time(y0, vy, y1, scaled(limits, s), emergency_brake * s);
+      tx = axis_x.time(scaled(limits, c), emergency_brake * c);
+      ty = axis_y.time(scaled(limits, s), emergency_brake * s);
     };
     constexpr double kInf = std::numeric_limits<double>::infinity();
     double lo = 0.0, g_lo = kInf;   // g > 0: x needs more
