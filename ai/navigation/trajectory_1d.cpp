@@ -134,23 +134,23 @@ double Trajectory1D::position(double t) const {
 }
 
 void Trajectory1D::sample(const double* times, int n, double* out, int stride) const {
-  int i = 0;
-  for (int k = 0; k < n; ++k) {
-    const double t = times[k];
-    double& x = out[static_cast<std::ptrdiff_t>(k) * stride];
-    if (count_ == 0 || t >= duration_) {
-      x = final_position_;
-      continue;
+  // As position() for each time, phase by phase: the times are sorted, so each phase takes the
+  // run of them that falls before the next phase starts.
+  const auto at = [&](int k) -> double& { return out[static_cast<std::ptrdiff_t>(k) * stride]; };
+  int k = 0;
+  if (count_ > 0) {
+    // The duration is positive with a phase: the start for the times up to 0.
+    for (; k < n && times[k] <= 0.0; ++k) at(k) = phases_[0].s0;
+    for (int i = 0; i < count_; ++i) {
+      const Phase& p = phases_[static_cast<std::size_t>(i)];
+      const double end = i + 1 < count_ ? phases_[static_cast<std::size_t>(i) + 1].t0 : duration_;
+      for (; k < n && times[k] < end; ++k) {
+        const double dt = times[k] - p.t0;
+        at(k) = p.s0 + p.v0 * dt + 0.5 * p.acc * dt * dt;
+      }
     }
-    if (t <= 0.0) {
-      x = phases_[0].s0;
-      continue;
-    }
-    while (i + 1 < count_ && t >= phases_[i + 1].t0) ++i;
-    const Phase& p = phases_[i];
-    const double dt = t - p.t0;
-    x = p.s0 + p.v0 * dt + 0.5 * p.acc * dt * dt;
   }
+  for (; k < n; ++k) at(k) = final_position_;
 }
 
 double Trajectory1D::velocity(double t) const {
