@@ -22,8 +22,7 @@ double finite_or_zero(double x) {
 }
 
 bool usable(const BangBangLimits& l) {
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
+  return BangBangAxis::usable(l);
 }
 
 BangBangLimits scaled(const BangBangLimits& l, double factor) {
@@ -37,20 +36,7 @@ BangBangLimits bang_bang_limits(const RobotLimits& limits) {
 }
 
 double bang_bang_time(double distance, double initial_speed_along, const BangBangLimits& limits) {
-  double s = finite_or_zero(distance);
-  double v0 = finite_or_zero(initial_speed_along);
-  if (s < 0.0) {
-    s = -s;
-    v0 = -v0;
-  }
-  if (s == 0.0 && v0 == 0.0) return 0.0;
-  if (!usable(limits)) return kInfinity;
-  if (v0 < 0.0) {
-    // Moving away: brake to rest first, which adds the braking distance to the way back.
-    const double t_brake = -v0 / limits.acc_brake;
-    return t_brake + bang_bang_time_ahead(s + v0 * v0 / (2.0 * limits.acc_brake), 0.0, limits);
-  }
-  return bang_bang_time_ahead(s, v0, limits);
+  return BangBangAxis(distance, initial_speed_along).time(limits);
 }
 
 double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits) {
@@ -65,8 +51,10 @@ double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_v
   const double sy = finite_or_zero(d.y());
   const double vx = finite_or_zero(initial_velocity.x());
   const double vy = finite_or_zero(initial_velocity.y());
-  const auto time_x = [&](double a) { return bang_bang_time(sx, vx, scaled(full, std::cos(a))); };
-  const auto time_y = [&](double a) { return bang_bang_time(sy, vy, scaled(full, std::sin(a))); };
+  const BangBangAxis axis_x(sx, vx);
+  const BangBangAxis axis_y(sy, vy);
+  const auto time_x = [&](double a) { return axis_x.time(scaled(full, std::cos(a))); };
+  const auto time_y = [&](double a) { return axis_y.time(scaled(full, std::sin(a))); };
   // An axis with nothing to do takes no share of the limits.
   if (sx == 0.0 && vx == 0.0) return bang_bang_time(sy, vy, full);
   if (sy == 0.0 && vy == 0.0) return bang_bang_time(sx, vx, full);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/geometry.h"
 #include "common/robot_specs.h"
@@ -62,6 +63,40 @@ inline double bang_bang_time_ahead(double s, double v0, const BangBangLimits& l)
   }
   return speed_up_then_brake(s, v0);
 }
+/// One axis of bang_bang_time with its inputs normalised once (non-finite ones as 0, the target
+/// ahead), for the split searches that evaluate it under many shares of the limits:
+/// BangBangAxis(d, v).time(l) is bang_bang_time(d, v, l), bit for bit.
+class BangBangAxis {
+ public:
+  BangBangAxis(double distance, double initial_speed_along)
+      : s_(std::isfinite(distance) ? distance : 0.0),
+        v_(std::isfinite(initial_speed_along) ? initial_speed_along : 0.0) {
+    if (s_ < 0.0) {
+      s_ = -s_;
+      v_ = -v_;
+    }
+  }
+  double time(const BangBangLimits& l) const {
+    if (s_ == 0.0 && v_ == 0.0) return 0.0;
+    if (!usable(l)) return std::numeric_limits<double>::infinity();
+    if (v_ < 0.0) {
+      // Moving away: brake to rest first, which adds the braking distance to the way back.
+      const double t_brake = -v_ / l.acc_brake;
+      return t_brake + bang_bang_time_ahead(s_ + v_ * v_ / (2.0 * l.acc_brake), 0.0, l);
+    }
+    return bang_bang_time_ahead(s_, v_, l);
+  }
+  /// True when every limit is positive and finite.
+  static bool usable(const BangBangLimits& l) {
+    const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+    return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
+  }
+
+ private:
+  double s_;  // [m] distance, >= 0
+  double v_;  // [m/s] initial speed towards the target
+};
+
 /// The same with a robot's translational limits.
 double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits);
 
