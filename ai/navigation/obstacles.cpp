@@ -261,10 +261,18 @@ void ObstacleSet::add(const Obstacle& o) {
     const int first = std::max(0, c * kChunkSamples - 1);
     const int last = std::min(grid_.count - 1, (c + 1) * kChunkSamples - 1);
     AxisRectangle box{circle_centre(o, first, grid_), circle_centre(o, first, grid_)};
-    for (int k = first + 1; k <= last; ++k) {
-      const Vec2 p = circle_centre(o, k, grid_);
+    if (o.shape == ObstacleShape::kMovingCircle) {
+      // The centre moves along a line, each coordinate monotonically in time (and so in
+      // rounded arithmetic): its extremes are the stretch's ends.
+      const Vec2 p = circle_centre(o, last, grid_);
       box.min = box.min.cwiseMin(p);
       box.max = box.max.cwiseMax(p);
+    } else {
+      for (int k = first + 1; k <= last; ++k) {
+        const Vec2 p = circle_centre(o, k, grid_);
+        box.min = box.min.cwiseMin(p);
+        box.max = box.max.cwiseMax(p);
+      }
     }
     reach[static_cast<std::size_t>(c)] = box.grown(circle_radius(o, last, grid_));
   }
