@@ -31,16 +31,8 @@ BangBangLimits scaled(const BangBangLimits& l, double factor) {
 
 }  // namespace
 
-BangBangLimits bang_bang_limits(const RobotLimits& limits) {
-  return {limits.acc_speedup_absolute_max, limits.acc_brake_absolute_max, limits.vel_absolute_max};
-}
-
 double bang_bang_time(double distance, double initial_speed_along, const BangBangLimits& limits) {
   return BangBangAxis(distance, initial_speed_along).time(limits);
-}
-
-double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits) {
-  return bang_bang_time(distance, initial_speed_along, bang_bang_limits(limits));
 }
 
 double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_velocity,

@@ -20,7 +20,9 @@ struct BangBangLimits {
 
 /// The translational limits of `limits` (acc_speedup_absolute_max, acc_brake_absolute_max,
 /// vel_absolute_max).
-BangBangLimits bang_bang_limits(const RobotLimits& limits);
+inline BangBangLimits bang_bang_limits(const RobotLimits& limits) {
+  return {limits.acc_speedup_absolute_max, limits.acc_brake_absolute_max, limits.vel_absolute_max};
+}
 
 /// Time [s] to travel `distance` [m] along an axis and arrive at rest, starting at
 /// `initial_speed_along` [m/s] (positive towards the target; both may be negative), with the
@@ -98,7 +100,10 @@ class BangBangAxis {
 };
 
 /// The same with a robot's translational limits.
-double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits);
+inline double bang_bang_time(double distance, double initial_speed_along,
+                             const RobotLimits& limits) {
+  return BangBangAxis(distance, initial_speed_along).time(bang_bang_limits(limits));
+}
 
 /// Time [s] for a robot at `from` [m] moving at `initial_velocity` [m/s] to reach `to` [m] and
 /// stop there, by the synchronized-axes method (TIGERs' BangBangTrajectory2D): the limits are
