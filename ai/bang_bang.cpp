@@ -12,8 +12,10 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// Bisection steps of the synchronized-axes split: (pi / 2) / 2^30 is about 1.5e-9 rad.
+/// Steps of the search for the synchronized-axes split (bisection alone would reach 2^-30).
 constexpr int kMaxSplitIterations = 30;
+/// The first guess stays this far inside (0, 1): an end gives one axis nothing.
+constexpr double kMinShare = 0.01;
 /// The split is good enough when both axes arrive within this of each other [s].
 constexpr double kSplitTolerance = 1e-6;
 
@@ -45,28 +47,42 @@ double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_v
   const double vy = finite_or_zero(initial_velocity.y());
   const BangBangAxis axis_x(sx, vx);
   const BangBangAxis axis_y(sy, vy);
-  const auto time_x = [&](double a) { return axis_x.time(scaled(full, std::cos(a))); };
-  const auto time_y = [&](double a) { return axis_y.time(scaled(full, std::sin(a))); };
   // An axis with nothing to do takes no share of the limits.
   if (sx == 0.0 && vx == 0.0) return bang_bang_time(sy, vy, full);
   if (sy == 0.0 && vy == 0.0) return bang_bang_time(sx, vx, full);
   if (!usable(full)) return kInfinity;
-  // t_x grows with a (x gets less), t_y shrinks: bisect for t_x = t_y. The arrival time of the
-  // pair is max(t_x, t_y), smallest at the crossing.
-  double lo = 0.0;
-  double hi = kPi / 2.0;
+  // The split as the share c = cos(a) of x and sqrt(1 - c^2) = sin(a) of y: g(c) = t_x - t_y
+  // falls with c, from +infinity at 0 to -infinity at 1, and the arrival time of the pair,
+  // max(t_x, t_y), is smallest at the crossing. As Trajectory2D::plan: the direction of the
+  // way as the first guess (the root from rest), bisection until both ends of the bracket are
+  // finite, then regula falsi (Illinois) on them, which needs a third of bisection's steps
+  // and no trigonometry. The smallest max(t_x, t_y) seen wins.
+  double lo = 0.0, g_lo = kInfinity;   // g > 0: x needs more
+  double hi = 1.0, g_hi = -kInfinity;  // g < 0: y needs more
+  double c = std::clamp(std::abs(sx) / std::hypot(sx, sy), kMinShare, 1.0 - kMinShare);
+  if (!std::isfinite(c)) c = std::sqrt(0.5);
   double best = kInfinity;
+  int kept_side = 0;  // Illinois: which end stayed the last time
   for (int i = 0; i < kMaxSplitIterations; ++i) {
-    const double a = 0.5 * (lo + hi);
-    const double tx = time_x(a);
-    const double ty = time_y(a);
+    const double tx = axis_x.time(scaled(full, c));
+    const double ty = axis_y.time(scaled(full, std::sqrt(std::max(0.0, 1.0 - c * c))));
     best = std::min(best, std::max(tx, ty));
-    if (std::abs(tx - ty) <= kSplitTolerance) break;
-    if (tx < ty) {
-      lo = a;
+    const double g = tx - ty;
+    if (std::abs(g) <= kSplitTolerance || std::isnan(g)) break;
+    if (g > 0.0) {
+      lo = c;
+      g_lo = g;
+      if (kept_side == 1) g_hi *= 0.5;
+      kept_side = 1;
     } else {
-      hi = a;
+      hi = c;
+      g_hi = g;
+      if (kept_side == -1) g_lo *= 0.5;
+      kept_side = -1;
     }
+    c = std::isfinite(g_lo) && std::isfinite(g_hi) ? lo + (hi - lo) * g_lo / (g_lo - g_hi)
+                                                    : 0.5 * (lo + hi);
+    if (!(c > lo && c < hi)) c = 0.5 * (lo + hi);
   }
   return best;
 }
