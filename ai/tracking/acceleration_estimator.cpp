@@ -33,6 +33,7 @@ Eigen::Vector2d clamp_acceleration(const Eigen::Vector2d& velocity,
 }
 
 void AccelerationEstimator::add(double t, const Eigen::Vector2d& velocity) {
+  memo_.reset();
   if (size_ > 0 && t <= newest(0).t) {
     samples_[(head_ + kCapacity - 1) % kCapacity] = {newest(0).t, velocity};
     return;
@@ -43,6 +44,11 @@ void AccelerationEstimator::add(double t, const Eigen::Vector2d& velocity) {
 }
 
 std::optional<Eigen::Vector2d> AccelerationEstimator::estimate(double window) const {
+  if (!memo_ || memo_->window != window) memo_ = Memo{window, fit(window)};
+  return memo_->estimate;
+}
+
+std::optional<Eigen::Vector2d> AccelerationEstimator::fit(double window) const {
   if (size_ < 2) return std::nullopt;
   const double t_end = newest(0).t;
   std::size_t count = 0;

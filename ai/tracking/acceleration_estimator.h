@@ -29,12 +29,16 @@ class AccelerationEstimator {
   static constexpr std::size_t kCapacity = 64;
 
   /// Forgets every sample.
-  void reset() { size_ = 0; }
+  void reset() {
+    size_ = 0;
+    memo_.reset();
+  }
   /// One velocity [m/s] at `t` [s]; a sample not later than the newest replaces it.
   void add(double t, const Eigen::Vector2d& velocity);
   /// The slope [m/s^2] of a least-squares line through the newest sample and the older ones
   /// back to the first at least `window` [s] older than it (so the fit spans at least the
-  /// window); nullopt until the samples span the window (or the history is full).
+  /// window); nullopt until the samples span the window (or the history is full). The last
+  /// answer is kept until the samples change: the tracker asks twice a tick.
   std::optional<Eigen::Vector2d> estimate(double window) const;
   std::size_t size() const { return size_; }
 
@@ -51,6 +55,14 @@ class AccelerationEstimator {
   std::array<Sample, kCapacity> samples_{};
   std::size_t head_ = 0;  // where the next sample goes
   std::size_t size_ = 0;
+  /// The last estimate and its window, while no sample has come or gone since.
+  struct Memo {
+    double window = 0.0;
+    std::optional<Eigen::Vector2d> estimate;
+  };
+  mutable std::optional<Memo> memo_;
+
+  std::optional<Eigen::Vector2d> fit(double window) const;
 };
 
 }  // namespace susano::ai
