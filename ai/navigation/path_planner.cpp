@@ -107,9 +107,16 @@ void PathPlanner::try_sub_destination(const Vec2& sub_destination, bool incumben
     const double top = std::max(limits_.max_speed, to_sub.velocity(switch_time).norm());
     const double bonus = incumbent ? params_.hysteresis_time : 0.0;
     if (top > 0.0 && switch_time + (target_ - from).norm() / top - bonus >= best.cost) continue;
+    // Nor when a lower bound on the way from the switch cannot (the cost only adds to it).
+    const Vec2 at_switch = to_sub.velocity(switch_time);
+    if (switch_time +
+            Trajectory2D::duration_bound(from, at_switch, target_, limits_, emergency_brake_) -
+            bonus >=
+        best.cost) {
+      continue;
+    }
     const Trajectory2D to_target =
-        Trajectory2D::plan(to_sub.position(switch_time), to_sub.velocity(switch_time), target_,
-                           limits_, emergency_brake_);
+        Trajectory2D::plan(from, at_switch, target_, limits_, emergency_brake_);
     evaluate(Path::detour(to_sub, switch_time, to_target), incumbent, best);
   }
   if (!turned_early) {

@@ -70,7 +70,40 @@ class SplitAxis {
   double v_ = 0.0;   // [m/s]
 };
 
+/// [s] taken off duration_bound so that the rounding of the phases (a few 1e-16 s) cannot lift
+/// it above the duration.
+constexpr double kBoundSlack = 1e-9;
+/// The first guess stays this far inside (0, 1): an end gives one axis nothing.
+constexpr double kMinShare = 0.01;
+
+/// The split search's first guess: the direction of the way (the root from rest).
+double first_share(double sx, double sy) {
+  const double c = std::clamp(std::abs(sx) / std::hypot(sx, sy), kMinShare, 1.0 - kMinShare);
+  return std::isfinite(c) ? c : std::sqrt(0.5);
+}
+
 }  // namespace
+
+double Trajectory2D::duration_bound(const Vec2& p0, const Vec2& v0, const Vec2& p1,
+                                    const BangBangLimits& limits, double emergency_brake) {
+  if (!BangBangAxis::usable(limits)) return 0.0;
+  const double x0 = finite_or_zero(p0.x()), y0 = finite_or_zero(p0.y());
+  const double x1 = finite_or_zero(p1.x()), y1 = finite_or_zero(p1.y());
+  const double vx = finite_or_zero(v0.x()), vy = finite_or_zero(v0.y());
+  const double sx = x1 - x0, sy = y1 - y0;
+  double bound;
+  if (sx == 0.0 && vx == 0.0) {
+    bound = Trajectory1D::time(y0, vy, y1, limits, emergency_brake);
+  } else if (sy == 0.0 && vy == 0.0) {
+    bound = Trajectory1D::time(x0, vx, x1, limits, emergency_brake);
+  } else {
+    const double c = first_share(sx, sy);
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    bound = std::min(SplitAxis(x0, vx, x1).time(scaled(limits, c), emergency_brake * c),
+                     SplitAxis(y0, vy, y1).time(scaled(limits, s), emergency_brake * s));
+  }
+  return std::isfinite(bound) ? std::max(0.0, bound - kBoundSlack) : 0.0;
+}
 
 Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
                                 const BangBangLimits& limits, double emergency_brake) {
@@ -106,8 +139,7 @@ Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
     double lo = 0.0, g_lo = kInf;   // g > 0: x needs more
     double hi = 1.0, g_hi = -kInf;  // g < 0: y needs more
     // Strictly inside (0, 1): an end gives one axis nothing.
-    double c = std::clamp(std::abs(sx) / std::hypot(sx, sy), 0.01, 0.99);
-    if (!std::isfinite(c)) c = std::sqrt(0.5);
+    double c = first_share(sx, sy);
     double best = kInf;
     double best_c = c;
     int kept_side = 0;  // Illinois: which end stayed the last time

@@ -21,6 +21,13 @@ class Trajectory2D {
   static Trajectory2D plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
                            const BangBangLimits& limits, double emergency_brake = 0.0);
 
+  /// A lower bound [s] on plan(p0, v0, p1, limits, emergency_brake).duration() for a sixth of
+  /// its cost (one step of the split search): whatever the split, one axis needs at least as
+  /// long as the faster one needs at any given split, since each axis is slower with a smaller
+  /// share. 0 when the limits are unusable.
+  static double duration_bound(const Vec2& p0, const Vec2& v0, const Vec2& p1,
+                               const BangBangLimits& limits, double emergency_brake = 0.0);
+
   /// Time [s] until both axes rest at the target.
   double duration() const { return duration_; }
   /// Position [m] at `t` [s] from the start.

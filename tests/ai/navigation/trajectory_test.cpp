@@ -191,6 +191,36 @@ TEST(Trajectory2D, AgreesWithTheSynchronisedTimeAndStaysWithinLimits) {
   }
 }
 
+TEST(Trajectory2D, DurationBoundIsBelowTheDurationAndClose) {
+  // The planner skips a candidate whose bound cannot beat the best: the bound must never exceed
+  // the duration (or a better candidate could be skipped), with and without an emergency brake,
+  // from rest, moving away, too fast to stop, above the cap, along one axis.
+  RobotLimits robot;
+  const BangBangLimits l = bang_bang_limits(robot);
+  const Vec2 velocities[] = {{0.0, 0.0}, {2.0, 0.0},  {0.0, -2.5}, {-1.5, 1.5},
+                             {2.9, 0.5}, {4.0, -1.0}, {-3.5, -3.0}};
+  const Vec2 targets[] = {{1.0, 0.0}, {-2.0, 3.0}, {0.2, 0.1}, {4.0, -4.0}, {0.0, 0.3}, {0.0, 0.0}};
+  for (double emergency : {0.0, 9.0}) {
+    for (const Vec2& v : velocities) {
+      for (const Vec2& target : targets) {
+        const Vec2 start(0.5, -0.25);
+        const Vec2 goal = start + target;
+        const double duration = Trajectory2D::plan(start, v, goal, l, emergency).duration();
+        const double bound = Trajectory2D::duration_bound(start, v, goal, l, emergency);
+        EXPECT_LE(bound, duration);
+        EXPECT_GE(bound, 0.0);
+        // From rest the first guess is the split itself.
+        if (v == Vec2::Zero()) {
+          EXPECT_NEAR(bound, duration, 1e-6);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(Trajectory2D::duration_bound(Vec2::Zero(), Vec2::Zero(), Vec2(1.0, 1.0),
+                                         BangBangLimits{0.0, 0.0, 0.0}),
+            0.0);
+}
+
 TEST(Path, DetourSwitchesContinuously) {
   const Trajectory2D first =
       Trajectory2D::plan(Vec2::Zero(), Vec2::Zero(), Vec2(1.0, 1.0), symmetric());
