@@ -32,6 +32,28 @@ Eigen::Matrix3d jerk_noise(double dt) {
   return q;
 }
 
+/// F P F^T + n Q for F = transition(dt), written out: F is unit upper triangular with dt and
+/// dt^2 / 2 above the diagonal, and the products of its zeros add nothing, so that this is the
+/// dense product term by term, in Eigen's order (the trace of a match is the same bit for bit),
+/// at a third of the operations.
+Eigen::Matrix3d propagate(const Eigen::Matrix3d& p, double dt, double n, const Eigen::Matrix3d& q) {
+  const double h = 0.5 * dt * dt;
+  Eigen::Matrix3d fp;  // F P
+  for (int j = 0; j < 3; ++j) {
+    fp(0, j) = p(0, j) + dt * p(1, j) + h * p(2, j);
+    fp(1, j) = p(1, j) + dt * p(2, j);
+    fp(2, j) = p(2, j);
+  }
+  Eigen::Matrix3d out;  // (F P) F^T + n Q
+  for (int i = 0; i < 3; ++i) {
+    // Eigen sums a product with a transpose from the last term: the same order here.
+    out(i, 0) = h * fp(i, 2) + dt * fp(i, 1) + fp(i, 0) + n * q(i, 0);
+    out(i, 1) = dt * fp(i, 2) + fp(i, 1) + n * q(i, 1);
+    out(i, 2) = fp(i, 2) + n * q(i, 2);
+  }
+  return out;
+}
+
 }  // namespace
 
 void RobotFilter::reset(const RobotFilterParams& params, double t, const Eigen::Vector2d& position,
@@ -103,7 +125,7 @@ void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
   for (int j = 0; j < 2; ++j) {
     modes_[j].state = f * mixed[j].state;
     for (int axis = 0; axis < 2; ++axis) {
-      modes_[j].covariance[axis] = f * mixed[j].covariance[axis] * f.transpose() + density[j] * q;
+      modes_[j].covariance[axis] = propagate(mixed[j].covariance[axis], dt, density[j], q);
     }
     modes_[j].probability = mixed[j].probability;
   }
