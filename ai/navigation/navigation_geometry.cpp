@@ -1,27 +1,10 @@
-// Rectangles of the field in the team frame and their signed distances.
+// Rectangles of the field in the team frame, and the signed distance of a circle.
 #include "ai/navigation/navigation_geometry.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace susano::ai {
-
-double AxisRectangle::signed_distance(const Vec2& p) const {
-  const double dx = std::max(min.x() - p.x(), p.x() - max.x());
-  const double dy = std::max(min.y() - p.y(), p.y() - max.y());
-  if (dx <= 0.0 && dy <= 0.0) return std::max(dx, dy);
-  const double ox = std::max(dx, 0.0);
-  const double oy = std::max(dy, 0.0);
-  return std::sqrt(ox * ox + oy * oy);  // not std::hypot: far from overflow, and cheaper
-}
-
-AxisRectangle AxisRectangle::grown(double margin) const {
-  return {min - Vec2(margin, margin), max + Vec2(margin, margin)};
-}
-
-bool AxisRectangle::contains(const Vec2& p) const {
-  return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
-}
 
 AxisRectangle defense_area(const FieldGeometry& field, int side) {
   // Lines belong to the area: its rectangle reaches their outer edges.
