@@ -276,6 +276,17 @@ void ObstacleSet::add(const Obstacle& o) {
     }
     reach[static_cast<std::size_t>(c)] = box.grown(circle_radius(o, last, grid_));
   }
+  finish_add();
+}
+
+void ObstacleSet::finish_add() {
+  const auto& reach = reach_[size_];
+  AxisRectangle total = reach[0];
+  for (int c = 1; c < chunks(); ++c) {
+    total.min = total.min.cwiseMin(reach[static_cast<std::size_t>(c)].min);
+    total.max = total.max.cwiseMax(reach[static_cast<std::size_t>(c)].max);
+  }
+  total_reach_[size_] = total;
   ++size_;
 }
 
@@ -294,7 +305,7 @@ void ObstacleSet::add(const Obstacle& o, std::span<const AxisRectangle> sample_b
     reach_[size_][static_cast<std::size_t>(c)] =
         sample_boxes[static_cast<std::size_t>(c)].grown(o.radius);
   }
-  ++size_;
+  finish_add();
 }
 
 void ObstacleSet::add_from(const ObstacleSet& other, int i) {
@@ -304,6 +315,7 @@ void ObstacleSet::add_from(const ObstacleSet& other, int i) {
   }
   items_[size_] = other.items_[static_cast<std::size_t>(i)];
   reach_[size_] = other.reach_[static_cast<std::size_t>(i)];
+  total_reach_[size_] = other.total_reach_[static_cast<std::size_t>(i)];
   ++size_;
 }
 
@@ -321,10 +333,19 @@ CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& ob
       std::min(obstacles.chunks(), chunk_boxes(path.first(static_cast<std::size_t>(count)), boxes));
   const double m = params.extra_margin;
   for (int c = 0; c < chunks; ++c) boxes[static_cast<std::size_t>(c)] = boxes[c].grown(m);
+  // The whole path's box: an obstacle whose reach misses it meets no stretch (a speed-up only).
+  AxisRectangle path_box = boxes[0];
+  for (int c = 1; c < chunks; ++c) {
+    path_box.min = path_box.min.cwiseMin(boxes[static_cast<std::size_t>(c)].min);
+    path_box.max = path_box.max.cwiseMax(boxes[static_cast<std::size_t>(c)].max);
+  }
   // Only samples before the best collision so far can improve it.
   int limit = count;
   for (int i = 0; i < obstacles.size() && limit > 0; ++i) {
     const Obstacle& o = obstacles[i];
+    const bool outside_shape =
+        o.shape == ObstacleShape::kOutsideRectangle || o.shape == ObstacleShape::kHalfPlane;
+    if (!outside_shape && !overlap(obstacles.total_reach(i), path_box)) continue;
     // Far from the start (outside its first stretch's reach), the path does not start inside.
     const bool near_start =
         o.shape == ObstacleShape::kOutsideRectangle || o.shape == ObstacleShape::kHalfPlane ||

@@ -163,6 +163,10 @@ class ObstacleSet {
   const AxisRectangle& chunk_reach(int i, int chunk) const {
     return reach_[static_cast<std::size_t>(i)][static_cast<std::size_t>(chunk)];
   }
+  /// Where obstacle `i` can matter at all: the union of its stretches' reach.
+  const AxisRectangle& total_reach(int i) const {
+    return total_reach_[static_cast<std::size_t>(i)];
+  }
   /// The number of stretches of the grid.
   int chunks() const;
 
@@ -170,6 +174,8 @@ class ObstacleSet {
   CollisionGrid grid_;
   std::array<Obstacle, kCapacity> items_{};
   std::array<std::array<AxisRectangle, kMaxChunks>, kCapacity> reach_{};
+  std::array<AxisRectangle, kCapacity> total_reach_{};
+  void finish_add();  // total_reach_ of the obstacle just added, then counts it
   std::size_t size_ = 0;
   int dropped_ = 0;
 };
