@@ -282,9 +282,13 @@ void ObstacleSet::add(const Obstacle& o) {
 void ObstacleSet::finish_add() {
   const auto& reach = reach_[size_];
   AxisRectangle total = reach[0];
-  for (int c = 1; c < chunks(); ++c) {
-    total.min = total.min.cwiseMin(reach[static_cast<std::size_t>(c)].min);
-    total.max = total.max.cwiseMax(reach[static_cast<std::size_t>(c)].max);
+  // Only circles' stretches differ.
+  if (is_circle(items_[size_])) {
+    const int n = chunks();
+    for (int c = 1; c < n; ++c) {
+      total.min = total.min.cwiseMin(reach[static_cast<std::size_t>(c)].min);
+      total.max = total.max.cwiseMax(reach[static_cast<std::size_t>(c)].max);
+    }
   }
   total_reach_[size_] = total;
   ++size_;
@@ -314,7 +318,8 @@ void ObstacleSet::add_from(const ObstacleSet& other, int i) {
     return;
   }
   items_[size_] = other.items_[static_cast<std::size_t>(i)];
-  reach_[size_] = other.reach_[static_cast<std::size_t>(i)];
+  // The grid's stretches only (the same grid).
+  std::copy_n(other.reach_[static_cast<std::size_t>(i)].begin(), chunks(), reach_[size_].begin());
   total_reach_[size_] = other.total_reach_[static_cast<std::size_t>(i)];
   ++size_;
 }
