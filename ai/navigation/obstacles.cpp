@@ -131,27 +131,6 @@ Obstacle make_half_plane(ObstacleSource source, const Vec2& normal, double offse
   return o;
 }
 
-Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
-  switch (o.shape) {
-    case ObstacleShape::kSampledCircle:
-      if (o.sample_count <= 0) return o.a;
-      return o.samples[std::clamp(k, 0, o.sample_count - 1)];
-    case ObstacleShape::kMovingCircle:
-      return o.a + o.b * std::min(grid.time(k), o.motion_horizon);
-    default:
-      return o.a;
-  }
-}
-
-double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid) {
-  return o.shape == ObstacleShape::kMovingCircle ? o.radius + o.radius_growth * grid.time(k)
-                                                 : o.radius;
-}
-
-bool is_circle(const Obstacle& o) {
-  return o.shape == ObstacleShape::kMovingCircle || o.shape == ObstacleShape::kSampledCircle;
-}
-
 double obstacle_distance(const Obstacle& o, const Vec2& p, int k, const CollisionGrid& grid) {
   switch (o.shape) {
     case ObstacleShape::kMovingCircle:

@@ -3,6 +3,7 @@
 // times of a fixed grid. Fixed capacity, no allocation.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -97,12 +98,28 @@ double obstacle_distance(const Obstacle& o, const Vec2& p, int k, const Collisio
 /// The nearest point to `p` at which `o` at grid time `k` is at least `margin` [m] away (`p`
 /// itself when it already is). For a shape that `p` is not near, `p`.
 Vec2 push_out(const Obstacle& o, const Vec2& p, int k, const CollisionGrid& grid, double margin);
+// Inline: the path checks call these for every sample.
 /// True for robots and the ball: the obstacles that move or may move.
-bool is_circle(const Obstacle& o);
+inline bool is_circle(const Obstacle& o) {
+  return o.shape == ObstacleShape::kMovingCircle || o.shape == ObstacleShape::kSampledCircle;
+}
 /// A circle obstacle's centre [m] at grid time `k` (`o.a` for other shapes).
-Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid);
+inline Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
+  switch (o.shape) {
+    case ObstacleShape::kSampledCircle:
+      if (o.sample_count <= 0) return o.a;
+      return o.samples[std::clamp(k, 0, o.sample_count - 1)];
+    case ObstacleShape::kMovingCircle:
+      return o.a + o.b * std::min(grid.time(k), o.motion_horizon);
+    default:
+      return o.a;
+  }
+}
 /// A circle obstacle's clearance [m] at grid time `k` (with its growth; `o.radius` for others).
-double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid);
+inline double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid) {
+  return o.shape == ObstacleShape::kMovingCircle ? o.radius + o.radius_growth * grid.time(k)
+                                                 : o.radius;
+}
 
 /// How a path is judged against obstacles.
 struct CollisionCheckParams {
