@@ -16,6 +16,20 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kFreeTargetPasses = 3;
 /// A switch this close [s] to the end of the way to the sub-destination is the arrival there.
 constexpr double kSwitchAtArrival = 1e-3;
+/// [m] a point this far beyond an obstacle's reach grown by a margin is farther than the margin
+/// from it whatever the rounding of the exact distance (a nanometre).
+constexpr double kReachSlack = 1e-9;
+
+/// False when `p` is surely at least `margin` [m] from obstacle `i` of `set` at every grid
+/// time, by its reach alone, so that the exact distance need not be computed.
+bool may_be_within(const ObstacleSet& set, int i, const Vec2& p, double margin) {
+  const Obstacle& o = set[i];
+  // These two reach everywhere but a box, or have no box.
+  if (o.shape == ObstacleShape::kOutsideRectangle || o.shape == ObstacleShape::kHalfPlane) {
+    return true;
+  }
+  return set.total_reach(i).grown(margin + kReachSlack).contains(p);
+}
 
 }  // namespace
 
@@ -91,8 +105,12 @@ void PathPlanner::evaluate(const Path& path, bool incumbent, Candidate& best) {
 void PathPlanner::try_sub_destination(const Vec2& sub_destination, bool incumbent,
                                       Candidate& best) {
   // A sub-destination inside an area stays there: no detour through it.
-  for (const Obstacle& o : obstacles_->obstacles()) {
-    if (!is_circle(o) && obstacle_distance(o, sub_destination, 0, grid_) < 0.0) return;
+  for (int i = 0; i < obstacles_->size(); ++i) {
+    const Obstacle& o = (*obstacles_)[i];
+    if (!is_circle(o) && may_be_within(*obstacles_, i, sub_destination, 0.0) &&
+        obstacle_distance(o, sub_destination, 0, grid_) < 0.0) {
+      return;
+    }
   }
   const Trajectory2D to_sub =
       Trajectory2D::plan(position_, velocity_, sub_destination, limits_, emergency_brake_);
@@ -267,11 +285,19 @@ Vec2 free_target(const Vec2& target, const ObstacleSet& obstacles, const Collisi
                  double margin) {
   Vec2 p = target;
   const int last = grid.count - 1;
+  // The reach of the obstacles is on their own grid.
+  const CollisionGrid& own = obstacles.grid();
+  const bool same_grid = own.count == grid.count && own.fine_count == grid.fine_count &&
+                         own.fine_step == grid.fine_step && own.coarse_step == grid.coarse_step;
   for (int pass = 0; pass < kFreeTargetPasses; ++pass) {
     bool moved = false;
-    for (const Obstacle& o : obstacles.obstacles()) {
+    for (int i = 0; i < obstacles.size(); ++i) {
+      const Obstacle& o = obstacles[i];
       const int k = is_circle(o) ? last : 0;
-      if (obstacle_distance(o, p, k, grid) >= margin) continue;
+      if ((same_grid && !may_be_within(obstacles, i, p, margin)) ||
+          obstacle_distance(o, p, k, grid) >= margin) {
+        continue;
+      }
       p = push_out(o, p, k, grid, margin);
       moved = true;
     }
