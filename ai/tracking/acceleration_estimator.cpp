@@ -1,6 +1,7 @@
 // Elliptic clamp (as the onboard controller limits itself) and the windowed line fit.
 #include "ai/tracking/acceleration_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace susano::ai {
@@ -8,10 +9,22 @@ namespace susano::ai {
 namespace {
 /// Below this speed [m/s] a robot has no direction of motion to brake along.
 constexpr double kStandstillSpeed = 1e-3;
+/// An acceleration this much (relatively) within the smaller limit is within the ellipse
+/// whatever the rounding of the exact test (which is a few 1e-16).
+constexpr double kSurelyWithin = 1.0 - 1e-9;
 }  // namespace
 
 Eigen::Vector2d clamp_acceleration(const Eigen::Vector2d& velocity,
                                    const Eigen::Vector2d& acceleration, const RobotLimits& limits) {
+  // Within the smaller limit in every direction: inside the ellipse, returned as it is, without
+  // the chain of square roots and divisions below (a tracker calls this for every 5 ms step of
+  // its predictions).
+  const double brake = limits.acc_brake_absolute_max;
+  const double speedup = limits.acc_speedup_absolute_max;
+  if (brake > 0.0 && speedup > 0.0) {  // (not NaN)
+    const double within = std::min(brake, speedup) * kSurelyWithin;
+    if (acceleration.squaredNorm() <= within * within) return acceleration;
+  }
   const double speed = velocity.norm();
   if (speed < kStandstillSpeed) {
     const double norm = acceleration.norm();

@@ -193,6 +193,13 @@ TEST(ClampAcceleration, InsideTheLimitsUnchanged) {
   EXPECT_EQ(clamp_acceleration(Vec2(1.0, 0.0), a, limits), a);
   // Braking at 5 m/s^2 is within the brake limit.
   EXPECT_EQ(clamp_acceleration(Vec2(1.0, 0.0), Vec2(-5.0, 0.0), limits), Vec2(-5.0, 0.0));
+  // Just within the smaller limit in any direction, moving or not: exactly as given.
+  for (int k = 0; k < 16; ++k) {
+    const double angle = k * kTwoPi / 16.0;
+    const Vec2 inside = 2.999 * Vec2(std::cos(angle), std::sin(angle));
+    EXPECT_EQ(clamp_acceleration(Vec2(1.0, 0.5), inside, limits), inside) << k;
+    EXPECT_EQ(clamp_acceleration(Vec2::Zero(), inside, limits), inside) << k;
+  }
 }
 
 TEST(ClampAcceleration, OntoTheEllipse) {
