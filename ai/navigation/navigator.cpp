@@ -241,7 +241,9 @@ MotionCommand Navigator::stop(std::uint32_t id) {
   const Path path = Path::direct(Trajectory2D::plan(start.position, start.velocity, rest, full));
   keep_path(slot, path, start.time);
   const CollisionGrid& grid = planner_.grid();
-  for (int k = 0; k < grid.count; ++k) slot.samples[k] = path.position(grid.time(k));
+  // The grid's times on the path, the phases walked once (as position() at each).
+  for (int k = 0; k < grid.count; ++k) times_[static_cast<std::size_t>(k)] = grid.time(k);
+  path.sample(times_.data(), grid.count, slot.samples.data(), scratch_.data());
   box_samples(slot);
   slot.memory = PlannerMemory{};
 
