@@ -2,6 +2,10 @@
 // under its acceleration, braking and speed limits: the robot side of interception.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "common/geometry.h"
 #include "common/robot_specs.h"
 
@@ -16,7 +20,9 @@ struct BangBangLimits {
 
 /// The translational limits of `limits` (acc_speedup_absolute_max, acc_brake_absolute_max,
 /// vel_absolute_max).
-BangBangLimits bang_bang_limits(const RobotLimits& limits);
+inline BangBangLimits bang_bang_limits(const RobotLimits& limits) {
+  return {limits.acc_speedup_absolute_max, limits.acc_brake_absolute_max, limits.vel_absolute_max};
+}
 
 /// Time [s] to travel `distance` [m] along an axis and arrive at rest, starting at
 /// `initial_speed_along` [m/s] (positive towards the target; both may be negative), with the
@@ -26,8 +32,78 @@ BangBangLimits bang_bang_limits(const RobotLimits& limits);
 /// 0 when already there at rest; +infinity when a limit is not positive (or not finite) and
 /// there is somewhere to go; non-finite inputs count as 0.
 double bang_bang_time(double distance, double initial_speed_along, const BangBangLimits& limits);
+/// Time [s] to cover `s` >= 0 [m] from `v0` >= 0 [m/s] (towards the target) with usable limits
+/// (all positive and finite): the closed form at the core of bang_bang_time, inline because the
+/// split searches of two-axis motion call it thousands of times a tick. Symbols: a_u speed-up,
+/// a_b braking, v_m max speed.
+inline double bang_bang_time_ahead(double s, double v0, const BangBangLimits& l) {
+  const double a_u = l.acc_speedup;
+  const double a_b = l.acc_brake;
+  const double v_m = l.max_speed;
+  // From speed 0 <= w <= v_m with the stopping distance within d: speed up to the peak speed,
+  // cruise if the peak is capped, brake. Triangle: (v_p^2 - w^2) / (2 a_u) + v_p^2 / (2 a_b) = d.
+  const auto speed_up_then_brake = [&](double d, double w) {
+    const double v_peak = std::sqrt((2.0 * a_u * a_b * d + a_b * w * w) / (a_u + a_b));
+    if (v_peak <= v_m) return (v_peak - w) / a_u + v_peak / a_b;
+    // Trapezoid: speed up to v_m, cruise, brake.
+    const double d_up = (v_m * v_m - w * w) / (2.0 * a_u);
+    const double d_brake = v_m * v_m / (2.0 * a_b);
+    return (v_m - w) / a_u + v_m / a_b + std::max(0.0, d - d_up - d_brake) / v_m;
+  };
+  const double d_stop = v0 * v0 / (2.0 * a_b);
+  if (d_stop >= s) {
+    // Too fast to stop in time: brake at once, overshoot by d_stop - s, come back from rest.
+    const double back = d_stop - s;
+    return v0 / a_b + (back > 0.0 ? speed_up_then_brake(back, 0.0) : 0.0);
+  }
+  if (v0 > v_m) {
+    // Above the speed cap: brake to v_m, cruise, brake to rest on the point. Stopping from v0
+    // fits in s, so stopping from v_m after the slow-down fits in the rest.
+    const double d_slow = (v0 * v0 - v_m * v_m) / (2.0 * a_b);
+    const double d_brake = v_m * v_m / (2.0 * a_b);
+    return (v0 - v_m) / a_b + std::max(0.0, s - d_slow - d_brake) / v_m + v_m / a_b;
+  }
+  return speed_up_then_brake(s, v0);
+}
+/// One axis of bang_bang_time with its inputs normalised once (non-finite ones as 0, the target
+/// ahead), for the split searches that evaluate it under many shares of the limits:
+/// BangBangAxis(d, v).time(l) is bang_bang_time(d, v, l), bit for bit.
+class BangBangAxis {
+ public:
+  BangBangAxis(double distance, double initial_speed_along)
+      : s_(std::isfinite(distance) ? distance : 0.0),
+        v_(std::isfinite(initial_speed_along) ? initial_speed_along : 0.0) {
+    if (s_ < 0.0) {
+      s_ = -s_;
+      v_ = -v_;
+    }
+  }
+  double time(const BangBangLimits& l) const {
+    if (s_ == 0.0 && v_ == 0.0) return 0.0;
+    if (!usable(l)) return std::numeric_limits<double>::infinity();
+    if (v_ < 0.0) {
+      // Moving away: brake to rest first, which adds the braking distance to the way back.
+      const double t_brake = -v_ / l.acc_brake;
+      return t_brake + bang_bang_time_ahead(s_ + v_ * v_ / (2.0 * l.acc_brake), 0.0, l);
+    }
+    return bang_bang_time_ahead(s_, v_, l);
+  }
+  /// True when every limit is positive and finite.
+  static bool usable(const BangBangLimits& l) {
+    const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+    return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
+  }
+
+ private:
+  double s_;  // [m] distance, >= 0
+  double v_;  // [m/s] initial speed towards the target
+};
+
 /// The same with a robot's translational limits.
-double bang_bang_time(double distance, double initial_speed_along, const RobotLimits& limits);
+inline double bang_bang_time(double distance, double initial_speed_along,
+                             const RobotLimits& limits) {
+  return BangBangAxis(distance, initial_speed_along).time(bang_bang_limits(limits));
+}
 
 /// Time [s] for a robot at `from` [m] moving at `initial_velocity` [m/s] to reach `to` [m] and
 /// stop there, by the synchronized-axes method (TIGERs' BangBangTrajectory2D): the limits are

@@ -133,28 +133,6 @@ Obstacle make_half_plane(ObstacleSource source, const Vec2& normal, double offse
   return o;
 }
 
-Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
-  switch (o.shape) {
-    case ObstacleShape::kSampledCircle:
-      if (o.sample_count <= 0) return o.a;
-      return o.samples[std::clamp(k, 0, o.sample_count - 1)];
-    case ObstacleShape::kMovingCircle:
-      return o.a + o.b * std::min(grid.time(k), o.motion_horizon);
-    default:
-      return o.a;
-  }
-}
-
-double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid) {
-  return o.shape == ObstacleShape::kMovingCircle
-             ? o.radius + o.radius_growth * std::min(grid.time(k), o.growth_horizon)
-             : o.radius;
-}
-
-bool is_circle(const Obstacle& o) {
-  return o.shape == ObstacleShape::kMovingCircle || o.shape == ObstacleShape::kSampledCircle;
-}
-
 double obstacle_distance(const Obstacle& o, const Vec2& p, int k, const CollisionGrid& grid) {
   switch (o.shape) {
     case ObstacleShape::kMovingCircle:
@@ -264,13 +242,36 @@ void ObstacleSet::add(const Obstacle& o) {
     const int first = std::max(0, c * kChunkSamples - 1);
     const int last = std::min(grid_.count - 1, (c + 1) * kChunkSamples - 1);
     AxisRectangle box{circle_centre(o, first, grid_), circle_centre(o, first, grid_)};
-    for (int k = first + 1; k <= last; ++k) {
-      const Vec2 p = circle_centre(o, k, grid_);
+    if (o.shape == ObstacleShape::kMovingCircle) {
+      // The centre moves along a line, each coordinate monotonically in time (and so in
+      // rounded arithmetic): its extremes are the stretch's ends.
+      const Vec2 p = circle_centre(o, last, grid_);
       box.min = box.min.cwiseMin(p);
       box.max = box.max.cwiseMax(p);
+    } else {
+      for (int k = first + 1; k <= last; ++k) {
+        const Vec2 p = circle_centre(o, k, grid_);
+        box.min = box.min.cwiseMin(p);
+        box.max = box.max.cwiseMax(p);
+      }
     }
     reach[static_cast<std::size_t>(c)] = box.grown(circle_radius(o, last, grid_));
   }
+  finish_add();
+}
+
+void ObstacleSet::finish_add() {
+  const auto& reach = reach_[size_];
+  AxisRectangle total = reach[0];
+  // Only circles' stretches differ.
+  if (is_circle(items_[size_])) {
+    const int n = chunks();
+    for (int c = 1; c < n; ++c) {
+      total.min = total.min.cwiseMin(reach[static_cast<std::size_t>(c)].min);
+      total.max = total.max.cwiseMax(reach[static_cast<std::size_t>(c)].max);
+    }
+  }
+  total_reach_[size_] = total;
   ++size_;
 }
 
@@ -289,7 +290,7 @@ void ObstacleSet::add(const Obstacle& o, std::span<const AxisRectangle> sample_b
     reach_[size_][static_cast<std::size_t>(c)] =
         sample_boxes[static_cast<std::size_t>(c)].grown(o.radius);
   }
-  ++size_;
+  finish_add();
 }
 
 void ObstacleSet::add_from(const ObstacleSet& other, int i) {
@@ -298,7 +299,9 @@ void ObstacleSet::add_from(const ObstacleSet& other, int i) {
     return;
   }
   items_[size_] = other.items_[static_cast<std::size_t>(i)];
-  reach_[size_] = other.reach_[static_cast<std::size_t>(i)];
+  // The grid's stretches only (the same grid).
+  std::copy_n(other.reach_[static_cast<std::size_t>(i)].begin(), chunks(), reach_[size_].begin());
+  total_reach_[size_] = other.total_reach_[static_cast<std::size_t>(i)];
   ++size_;
 }
 
@@ -316,10 +319,19 @@ CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& ob
       std::min(obstacles.chunks(), chunk_boxes(path.first(static_cast<std::size_t>(count)), boxes));
   const double m = params.extra_margin;
   for (int c = 0; c < chunks; ++c) boxes[static_cast<std::size_t>(c)] = boxes[c].grown(m);
+  // The whole path's box: an obstacle whose reach misses it meets no stretch (a speed-up only).
+  AxisRectangle path_box = boxes[0];
+  for (int c = 1; c < chunks; ++c) {
+    path_box.min = path_box.min.cwiseMin(boxes[static_cast<std::size_t>(c)].min);
+    path_box.max = path_box.max.cwiseMax(boxes[static_cast<std::size_t>(c)].max);
+  }
   // Only samples before the best collision so far can improve it.
   int limit = count;
   for (int i = 0; i < obstacles.size() && limit > 0; ++i) {
     const Obstacle& o = obstacles[i];
+    const bool outside_shape =
+        o.shape == ObstacleShape::kOutsideRectangle || o.shape == ObstacleShape::kHalfPlane;
+    if (!outside_shape && !overlap(obstacles.total_reach(i), path_box)) continue;
     // Far from the start (outside its first stretch's reach), the path does not start inside.
     const bool near_start =
         o.shape == ObstacleShape::kOutsideRectangle || o.shape == ObstacleShape::kHalfPlane ||

@@ -3,6 +3,7 @@
 // times of a fixed grid. Fixed capacity, no allocation.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -100,12 +101,29 @@ double obstacle_distance(const Obstacle& o, const Vec2& p, int k, const Collisio
 /// The nearest point to `p` at which `o` at grid time `k` is at least `margin` [m] away (`p`
 /// itself when it already is). For a shape that `p` is not near, `p`.
 Vec2 push_out(const Obstacle& o, const Vec2& p, int k, const CollisionGrid& grid, double margin);
+// Inline: the path checks call these for every sample.
 /// True for robots and the ball: the obstacles that move or may move.
-bool is_circle(const Obstacle& o);
+inline bool is_circle(const Obstacle& o) {
+  return o.shape == ObstacleShape::kMovingCircle || o.shape == ObstacleShape::kSampledCircle;
+}
 /// A circle obstacle's centre [m] at grid time `k` (`o.a` for other shapes).
-Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid);
+inline Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
+  switch (o.shape) {
+    case ObstacleShape::kSampledCircle:
+      if (o.sample_count <= 0) return o.a;
+      return o.samples[std::clamp(k, 0, o.sample_count - 1)];
+    case ObstacleShape::kMovingCircle:
+      return o.a + o.b * std::min(grid.time(k), o.motion_horizon);
+    default:
+      return o.a;
+  }
+}
 /// A circle obstacle's clearance [m] at grid time `k` (with its growth; `o.radius` for others).
-double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid);
+inline double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid) {
+  return o.shape == ObstacleShape::kMovingCircle
+             ? o.radius + o.radius_growth * std::min(grid.time(k), o.growth_horizon)
+             : o.radius;
+}
 
 /// How a path is judged against obstacles.
 struct CollisionCheckParams {
@@ -166,6 +184,10 @@ class ObstacleSet {
   const AxisRectangle& chunk_reach(int i, int chunk) const {
     return reach_[static_cast<std::size_t>(i)][static_cast<std::size_t>(chunk)];
   }
+  /// Where obstacle `i` can matter at all: the union of its stretches' reach.
+  const AxisRectangle& total_reach(int i) const {
+    return total_reach_[static_cast<std::size_t>(i)];
+  }
   /// The number of stretches of the grid.
   int chunks() const;
 
@@ -173,6 +195,8 @@ class ObstacleSet {
   CollisionGrid grid_;
   std::array<Obstacle, kCapacity> items_{};
   std::array<std::array<AxisRectangle, kMaxChunks>, kCapacity> reach_{};
+  std::array<AxisRectangle, kCapacity> total_reach_{};
+  void finish_add();  // total_reach_ of the obstacle just added, then counts it
   std::size_t size_ = 0;
   int dropped_ = 0;
 };

@@ -25,7 +25,85 @@ double finite_or_zero(double x) {
   return std::isfinite(x) ? x : 0.0;
 }
 
+bool usable(const BangBangLimits& l) {
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  return positive(l.acc_speedup) && positive(l.acc_brake) && positive(l.max_speed);
+}
+
+/// One axis of the split search: Trajectory1D::time(s0, v0, s1, limits, emergency) for the
+/// limits' share of each step, the same arithmetic with what does not depend on the share done
+/// once (the search calls it a dozen times per plan, the planner hundreds of plans per tick).
+class SplitAxis {
+ public:
+  SplitAxis(double s0, double v0, double s1)
+      : distance_(std::abs(s1 - s0)), speed_((s1 >= s0 ? 1.0 : -1.0) * v0) {
+    // bang_bang_time's frame: the distance as a finite number, the target ahead.
+    s_ = finite_or_zero(s1 - s0);
+    v_ = v0;
+    if (s_ < 0.0) {
+      s_ = -s_;
+      v_ = -v_;
+    }
+  }
+
+  /// The time [s] under `limits` (already scaled to the share) and `emergency` [m/s^2].
+  double time(const BangBangLimits& limits, double emergency) const {
+    const bool ok = usable(limits);
+    if (ok) {
+      const double a = emergency_deceleration(distance_, speed_, limits.acc_brake, emergency);
+      if (a > 0.0) return speed_ / a;
+    }
+    if (s_ == 0.0 && v_ == 0.0) return 0.0;
+    if (!ok) return std::numeric_limits<double>::infinity();
+    if (v_ < 0.0) {
+      // Moving away: brake to rest first, which adds the braking distance to the way back.
+      const double t_brake = -v_ / limits.acc_brake;
+      return t_brake + bang_bang_time_ahead(s_ + v_ * v_ / (2.0 * limits.acc_brake), 0.0, limits);
+    }
+    return bang_bang_time_ahead(s_, v_, limits);
+  }
+
+ private:
+  double distance_;  // [m] |s1 - s0| (Trajectory1D::time's frame)
+  double speed_;     // [m/s] towards the target
+  double s_ = 0.0;   // [m] (bang_bang_time's frame)
+  double v_ = 0.0;   // [m/s]
+};
+
+/// [s] taken off duration_bound so that the rounding of the phases (a few 1e-16 s) cannot lift
+/// it above the duration.
+constexpr double kBoundSlack = 1e-9;
+/// The first guess stays this far inside (0, 1): an end gives one axis nothing.
+constexpr double kMinShare = 0.01;
+
+/// The split search's first guess: the direction of the way (the root from rest).
+double first_share(double sx, double sy) {
+  const double c = std::clamp(std::abs(sx) / std::hypot(sx, sy), kMinShare, 1.0 - kMinShare);
+  return std::isfinite(c) ? c : std::sqrt(0.5);
+}
+
 }  // namespace
+
+double Trajectory2D::duration_bound(const Vec2& p0, const Vec2& v0, const Vec2& p1,
+                                    const BangBangLimits& limits, double emergency_brake) {
+  if (!BangBangAxis::usable(limits)) return 0.0;
+  const double x0 = finite_or_zero(p0.x()), y0 = finite_or_zero(p0.y());
+  const double x1 = finite_or_zero(p1.x()), y1 = finite_or_zero(p1.y());
+  const double vx = finite_or_zero(v0.x()), vy = finite_or_zero(v0.y());
+  const double sx = x1 - x0, sy = y1 - y0;
+  double bound;
+  if (sx == 0.0 && vx == 0.0) {
+    bound = Trajectory1D::time(y0, vy, y1, limits, emergency_brake);
+  } else if (sy == 0.0 && vy == 0.0) {
+    bound = Trajectory1D::time(x0, vx, x1, limits, emergency_brake);
+  } else {
+    const double c = first_share(sx, sy);
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    bound = std::min(SplitAxis(x0, vx, x1).time(scaled(limits, c), emergency_brake * c),
+                     SplitAxis(y0, vy, y1).time(scaled(limits, s), emergency_brake * s));
+  }
+  return std::isfinite(bound) ? std::max(0.0, bound - kBoundSlack) : 0.0;
+}
 
 Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
                                 const BangBangLimits& limits, double emergency_brake) {
@@ -50,17 +128,18 @@ Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
     // rest and a good first guess otherwise; then bisection until both ends of the bracket are
     // finite, and regula falsi (Illinois) on them. The split with the smallest max(t_x, t_y)
     // seen wins.
+    const SplitAxis axis_x(x0, vx, x1);
+    const SplitAxis axis_y(y0, vy, y1);
     const auto times = [&](double c, double& tx, double& ty) {
       const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-      tx = Trajectory1D::time(x0, vx, x1, scaled(limits, c), emergency_brake * c);
-      ty = Trajectory1D::time(y0, vy, y1, scaled(limits, s), emergency_brake * s);
+      tx = axis_x.time(scaled(limits, c), emergency_brake * c);
+      ty = axis_y.time(scaled(limits, s), emergency_brake * s);
     };
     constexpr double kInf = std::numeric_limits<double>::infinity();
     double lo = 0.0, g_lo = kInf;   // g > 0: x needs more
     double hi = 1.0, g_hi = -kInf;  // g < 0: y needs more
     // Strictly inside (0, 1): an end gives one axis nothing.
-    double c = std::clamp(std::abs(sx) / std::hypot(sx, sy), 0.01, 0.99);
-    if (!std::isfinite(c)) c = std::sqrt(0.5);
+    double c = first_share(sx, sy);
     double best = kInf;
     double best_c = c;
     int kept_side = 0;  // Illinois: which end stayed the last time
