@@ -91,18 +91,12 @@ void expect_places(const RuleReport& r, int percent = 90) {
 TEST(WholeMatch, AiAgainstIdleDivisionB) {
   const Played p = play(Division::kB, "idle", 1);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
-  // One avoidable foul allowed: a dribble over 1 m in the attack (measured 0-1 at this seed).
-  // Known gaps (docs/ai.md), met at this seed since the match took another course in issue 11's
-  // second round: a ball in their defense area by idle's keeper is not fetched, and one placement
-  // brought within 0.03 m of the point is not called done, the placer waiting 0.56 m from the
-  // ball (measured 9 of 11 placed; 90 of 100 over seeds 1-10, against 93 of 111 before); after
-  // both teams failed, the simulator's own placement puts the ball 0.15 m from one of our robots
-  // in STOP (measured 21 ticks; none at seeds 2-10).
+  // Measured at this seed on the merged AI of issue 11's third round: no avoidable foul, STOP
+  // clean, 12 of 13 placed (the one missed: a ball by idle's keeper in its defense area; 113 of
+  // 125, 90 %, over seeds 1-10). One avoidable foul is allowed (a dribble or a fast clearance).
   constexpr int kKnownAvoidableFouls = 1;
-  constexpr int kKnownStopTooCloseTicks = 25;
-  constexpr int kKnownPlacementPercent = 80;
-  expect_legal(p.blue, kKnownAvoidableFouls, kKnownStopTooCloseTicks);
-  expect_places(p.blue, kKnownPlacementPercent);
+  expect_legal(p.blue, kKnownAvoidableFouls);
+  expect_places(p.blue);
 }
 
 TEST(WholeMatch, AiAgainstAiDivisionB) {
@@ -111,11 +105,11 @@ TEST(WholeMatch, AiAgainstAiDivisionB) {
   // Known gaps (docs/ai.md): a formation robot can stand closer than 0.5 m to a ball that rolls
   // on into it after STOP (measured 0 ticks at this seed, 97 and 69 in one match of seeds 9-16;
   // the referee books no foul for it), and balls behind a goal line beside or behind the goal
-  // are not always fetched (measured 25 of 28 and 18 of 21 placed; 87 % over seeds 1-8 and 88 %
-  // over 9-16, both teams); an occasional crash (measured 0 and 1; the interference of their
-  // placement, 14 over seeds 1-8 and 14 over 9-16 before issue 11's second round, is 1 and 1).
+  // are not always fetched (measured 28 of 31 and 26 of 28 placed at this seed; 292 of 317, 92 %,
+  // over seeds 1-6, both teams); an occasional crash or interference at their placement
+  // (measured 2 and 1 at this seed).
   constexpr int kKnownStopTooCloseTicks = 5;
-  constexpr int kKnownPlacementPercent = 80;
+  constexpr int kKnownPlacementPercent = 85;
   constexpr int kKnownRuleFouls = 2;
   expect_legal(p.blue, kKnownRuleFouls + 1, kKnownStopTooCloseTicks, kKnownRuleFouls);
   expect_legal(p.yellow, kKnownRuleFouls + 1, kKnownStopTooCloseTicks, kKnownRuleFouls);
@@ -127,14 +121,12 @@ TEST(WholeMatch, AiAgainstChaserDivisionA) {
   const Played p = play(Division::kA, "chaser", 3);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
   // Known gaps (docs/ai.md): balls in the opponent's goal, or behind its goal line beside it,
-  // are not always fetched in time (measured 23 of 27; 85 % over seeds 1-7), an occasional
-  // defender in our area or at the kick point (measured 1 and 1; BOT_INTERFERED_PLACEMENT, 15
-  // over seeds 1-7 before issue 11's second round, is 6, most of them a ball caught inside a
-  // robot by the simulator).
-  constexpr int kKnownRuleFouls = 3;
-  // The kick play's push before its strike counted as a first touch (docs/ai.md; measured 4).
+  // are not always fetched in time (measured 29 of 33 at this seed; 142 of 152, 93 %, over seeds
+  // 1-6), an occasional crash, defender in our area or at the kick point (measured 1 crash).
+  constexpr int kKnownRuleFouls = 2;
+  // The kick play's push before its strike counted as a first touch (docs/ai.md; measured 0-4).
   constexpr int kKnownDoubleTouches = 4;
-  constexpr int kKnownPlacementPercent = 80;
+  constexpr int kKnownPlacementPercent = 85;
   expect_legal(p.blue, kKnownRuleFouls + kKnownDoubleTouches, 0, kKnownRuleFouls);
   expect_places(p.blue, kKnownPlacementPercent);
 }
