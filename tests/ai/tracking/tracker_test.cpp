@@ -414,21 +414,21 @@ TEST(Tracker, ABallHiddenByARobotMovesWithIt) {
   EXPECT_FALSE(scene.tracker.world().ball.visible);
 }
 
-TEST(Tracker, ChipLandingPointFromTheCameraCalibration) {
-  // A ball at rest, then chipped at 4 m/s and 45 degrees; camera 0 reports the ground
-  // projection of the ball in the air through its centre of projection.
+/// A ball at rest at (-1, -0.8), then chipped at `speed` [m/s] and 45 degrees towards (2, 1)
+/// between two frames; camera 0 reports the ground projection of the ball in the air through
+/// its centre of projection, with 1.4 mm of noise. `check(world, kick_time, flight, start,
+/// direction, v)` sees the tracker's world every frame until the touchdown.
+template <typename Check>
+void chip_seen_by_camera_0(double speed, Check check) {
   Scene scene;
   std::mt19937_64 random(13);
   std::normal_distribution<double> noise(0.0, 0.0014);
   const Vec2 start(-1.0, -0.8);
   const Vec2 direction = Vec2(2.0, 1.0).normalized();
-  const double v = 4.0 / std::sqrt(2.0), g = 9.81;
+  const double v = speed / std::sqrt(2.0), g = 9.81;
   const int kick = 30;
   const double kick_time = kick * kFrame + 0.005;  // between two frames
   const double flight = 2.0 * v / g;
-  const Vec2 landing = start + direction * v * flight;
-  double worst_late = 0.0;
-  bool flagged = false;
   for (int i = 0; kick_time + flight > i * kFrame; ++i) {
     const double t = i * kFrame;
     const double tau = std::max(t - kick_time, 0.0);
@@ -437,22 +437,34 @@ TEST(Tracker, ChipLandingPointFromTheCameraCalibration) {
     const Vec2 seen =
         test::seen_from(kCamera0, ground, z, kRadius) + Vec2(noise(random), noise(random));
     const WorldState& w = scene.tick(t, [&](FrameBuilder& f) { f.ball(seen); });
+    check(w, kick_time, flight, start, direction, v);
+  }
+}
+
+TEST(Tracker, ChipLandingPointFromTheCameraCalibration) {
+  // Chipped at 4 m/s: flagged as flying, with the point below the ball and the landing.
+  double worst_late = 0.0;
+  bool flagged = false;
+  chip_seen_by_camera_0(4.0, [&](const WorldState& w, double kick_time, double flight,
+                                 const Vec2& start, const Vec2& direction, double v) {
+    const double g = 9.81;
     const double since = w.time - kick_time;
     if (since < 0.1) {
       EXPECT_FALSE(w.ball.flying) << "too early to tell";
     }
-    if (!w.ball.flying || w.time > kick_time + flight - kFrame) continue;
+    if (!w.ball.flying || w.time > kick_time + flight - kFrame) return;
     flagged = true;
     // The point below the ball, not where the camera sees it.
     const double tau_now = w.time - kick_time;
     const Vec2 ground_now = start + direction * v * tau_now;
     EXPECT_LT((w.ball.position - ground_now).norm(), 0.05);
     if (since >= 0.3) {
+      const Vec2 landing = start + direction * v * flight;
       worst_late = std::max(worst_late, (w.ball.landing_point - landing).norm());
       EXPECT_NEAR(w.ball.z, v * tau_now - 0.5 * g * tau_now * tau_now, 0.08);
       EXPECT_NEAR(w.ball.landing_time, kick_time + flight, 0.04);
     }
-  }
+  });
   EXPECT_TRUE(flagged);
   EXPECT_LT(worst_late, 0.1);
 }
@@ -460,25 +472,8 @@ TEST(Tracker, ChipLandingPointFromTheCameraCalibration) {
 TEST(Tracker, NoChipFasterThanAnyKick) {
   // Detections that only a 10 m/s chip would explain (no kicker gets near it; a ball jostled
   // among robots was once fitted so): never a ball in the air.
-  Scene scene;
-  std::mt19937_64 random(13);
-  std::normal_distribution<double> noise(0.0, 0.0014);
-  const Vec2 start(-1.0, -0.8);
-  const Vec2 direction = Vec2(2.0, 1.0).normalized();
-  const double v = 10.0 / std::sqrt(2.0), g = 9.81;
-  const int kick = 30;
-  const double kick_time = kick * kFrame + 0.005;
-  const double flight = 2.0 * v / g;
-  for (int i = 0; kick_time + flight > i * kFrame; ++i) {
-    const double t = i * kFrame;
-    const double tau = std::max(t - kick_time, 0.0);
-    const Vec2 ground = start + direction * v * tau;
-    const double z = std::max(v * tau - 0.5 * g * tau * tau, 0.0);
-    const Vec2 seen =
-        test::seen_from(kCamera0, ground, z, kRadius) + Vec2(noise(random), noise(random));
-    const WorldState& w = scene.tick(t, [&](FrameBuilder& f) { f.ball(seen); });
-    EXPECT_FALSE(w.ball.flying) << "at " << w.time;
-  }
+  chip_seen_by_camera_0(10.0, [](const WorldState& w, double, double, const Vec2&, const Vec2&,
+                                 double) { EXPECT_FALSE(w.ball.flying) << "at " << w.time; });
 }
 
 // ---- geometry, referee, clocks, bad input -----------------------------------------------------
