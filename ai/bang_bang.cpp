@@ -51,40 +51,16 @@ double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_v
   if (sx == 0.0 && vx == 0.0) return bang_bang_time(sy, vy, full);
   if (sy == 0.0 && vy == 0.0) return bang_bang_time(sx, vx, full);
   if (!usable(full)) return kInfinity;
-  // The split as the share c = cos(a) of x and sqrt(1 - c^2) = sin(a) of y: g(c) = t_x - t_y
-  // falls with c, from +infinity at 0 to -infinity at 1, and the arrival time of the pair,
-  // max(t_x, t_y), is smallest at the crossing. As Trajectory2D::plan: the direction of the
-  // way as the first guess (the root from rest), bisection until both ends of the bracket are
-  // finite, then regula falsi (Illinois) on them, which needs a third of bisection's steps
-  // and no trigonometry. The smallest max(t_x, t_y) seen wins.
-  double lo = 0.0, g_lo = kInfinity;   // g > 0: x needs more
-  double hi = 1.0, g_hi = -kInfinity;  // g < 0: y needs more
+  // As Trajectory2D::plan: the direction of the way as the first guess (the root from rest).
   double c = std::clamp(std::abs(sx) / std::hypot(sx, sy), kMinShare, 1.0 - kMinShare);
   if (!std::isfinite(c)) c = std::sqrt(0.5);
-  double best = kInfinity;
-  int kept_side = 0;  // Illinois: which end stayed the last time
-  for (int i = 0; i < kMaxSplitIterations; ++i) {
-    const double tx = axis_x.time(scaled(full, c));
-    const double ty = axis_y.time(scaled(full, std::sqrt(std::max(0.0, 1.0 - c * c))));
-    best = std::min(best, std::max(tx, ty));
-    const double g = tx - ty;
-    if (std::abs(g) <= kSplitTolerance || std::isnan(g)) break;
-    if (g > 0.0) {
-      lo = c;
-      g_lo = g;
-      if (kept_side == 1) g_hi *= 0.5;
-      kept_side = 1;
-    } else {
-      hi = c;
-      g_hi = g;
-      if (kept_side == -1) g_lo *= 0.5;
-      kept_side = -1;
-    }
-    c = std::isfinite(g_lo) && std::isfinite(g_hi) ? lo + (hi - lo) * g_lo / (g_lo - g_hi)
-                                                    : 0.5 * (lo + hi);
-    if (!(c > lo && c < hi)) c = 0.5 * (lo + hi);
-  }
-  return best;
+  const ShareSplit best =
+      best_share_split(c, kMaxSplitIterations, kSplitTolerance, [&](double share, double& tx,
+                                                                    double& ty) {
+        tx = axis_x.time(scaled(full, share));
+        ty = axis_y.time(scaled(full, std::sqrt(std::max(0.0, 1.0 - share * share))));
+      });
+  return best.time;
 }
 
 }  // namespace susano::ai

@@ -113,4 +113,49 @@ inline double bang_bang_time(double distance, double initial_speed_along,
 double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_velocity,
                          const RobotLimits& limits);
 
+/// The best split of two-axis motion found by a split search: the smallest arrival time seen
+/// and the share at which it was seen.
+struct ShareSplit {
+  double time = std::numeric_limits<double>::infinity();  // [s] max(t_x, t_y)
+  double share = 0.0;                                      // c, the share of the limits for x
+};
+
+/// The split search of two-axis bang-bang motion. The share c = cos(a) of the limits goes to x
+/// and sqrt(1 - c^2) = sin(a) to y; `times(c, t_x, t_y)` gives both axes' times. g(c) = t_x - t_y
+/// falls with c, from +infinity at 0 to -infinity at 1, and max(t_x, t_y) is smallest at the
+/// crossing: from `first` (inside (0, 1)), bisection until both ends of the bracket are finite,
+/// then regula falsi (Illinois) on them, until |g| <= `tolerance` [s] or `max_iterations`.
+template <typename Times>
+ShareSplit best_share_split(double first, int max_iterations, double tolerance, Times times) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = 0.0, g_lo = kInf;   // g > 0: x needs more
+  double hi = 1.0, g_hi = -kInf;  // g < 0: y needs more
+  double c = first;
+  ShareSplit best{kInf, first};
+  int kept_side = 0;  // Illinois: which end stayed the last time
+  for (int i = 0; i < max_iterations; ++i) {
+    double tx = 0.0, ty = 0.0;
+    times(c, tx, ty);
+    const double t = std::max(tx, ty);
+    if (t < best.time) best = {t, c};
+    const double g = tx - ty;
+    if (std::abs(g) <= tolerance || std::isnan(g)) break;
+    if (g > 0.0) {
+      lo = c;
+      g_lo = g;
+      if (kept_side == 1) g_hi *= 0.5;
+      kept_side = 1;
+    } else {
+      hi = c;
+      g_hi = g;
+      if (kept_side == -1) g_lo *= 0.5;
+      kept_side = -1;
+    }
+    c = std::isfinite(g_lo) && std::isfinite(g_hi) ? lo + (hi - lo) * g_lo / (g_lo - g_hi)
+                                                    : 0.5 * (lo + hi);
+    if (!(c > lo && c < hi)) c = 0.5 * (lo + hi);
+  }
+  return best;
+}
+
 }  // namespace susano::ai

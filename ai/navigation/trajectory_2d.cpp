@@ -123,11 +123,8 @@ Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
     cx = 1.0;
     cy = 0.0;
   } else {
-    // The split as the share c = cos(a) of x, s = sqrt(1 - c^2) of y: g(c) = t_x - t_y falls
-    // with c, from +infinity at 0 to -infinity at 1. The direction of the way is the root from
-    // rest and a good first guess otherwise; then bisection until both ends of the bracket are
-    // finite, and regula falsi (Illinois) on them. The split with the smallest max(t_x, t_y)
-    // seen wins.
+    // The split search (best_share_split, ai/bang_bang.h) from the direction of the way: the
+    // root from rest and a good first guess otherwise.
     const SplitAxis axis_x(x0, vx, x1);
     const SplitAxis axis_y(y0, vy, y1);
     const auto times = [&](double c, double& tx, double& ty) {
@@ -135,43 +132,10 @@ Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
       tx = axis_x.time(scaled(limits, c), emergency_brake * c);
       ty = axis_y.time(scaled(limits, s), emergency_brake * s);
     };
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    double lo = 0.0, g_lo = kInf;   // g > 0: x needs more
-    double hi = 1.0, g_hi = -kInf;  // g < 0: y needs more
     // Strictly inside (0, 1): an end gives one axis nothing.
-    double c = first_share(sx, sy);
-    double best = kInf;
-    double best_c = c;
-    int kept_side = 0;  // Illinois: which end stayed the last time
-    for (int i = 0; i < kMaxSplitIterations; ++i) {
-      double tx, ty;
-      times(c, tx, ty);
-      const double t = std::max(tx, ty);
-      if (t < best) {
-        best = t;
-        best_c = c;
-      }
-      const double g = tx - ty;
-      if (std::abs(g) <= kSplitTolerance || std::isnan(g)) break;
-      if (g > 0.0) {
-        lo = c;
-        g_lo = g;
-        if (kept_side == 1) g_hi *= 0.5;
-        kept_side = 1;
-      } else {
-        hi = c;
-        g_hi = g;
-        if (kept_side == -1) g_lo *= 0.5;
-        kept_side = -1;
-      }
-      if (std::isfinite(g_lo) && std::isfinite(g_hi)) {
-        c = lo + (hi - lo) * g_lo / (g_lo - g_hi);
-      } else {
-        c = 0.5 * (lo + hi);
-      }
-      if (!(c > lo && c < hi)) c = 0.5 * (lo + hi);
-    }
-    cx = std::clamp(best_c, 0.0, 1.0);
+    const ShareSplit best =
+        best_share_split(first_share(sx, sy), kMaxSplitIterations, kSplitTolerance, times);
+    cx = std::clamp(best.share, 0.0, 1.0);
     cy = std::sqrt(std::max(0.0, 1.0 - cx * cx));
   }
   Trajectory2D t;
