@@ -4,6 +4,8 @@
 #include <array>
 #include <iterator>
 
+#include "common/robots_on_field.h"
+
 namespace susano::ai {
 
 namespace {
@@ -48,27 +50,15 @@ void SusanoAi::tick(const Observation& observation, TeamCommand& command) {
 }
 
 void SusanoAi::keep_robots_on_field(const Observation& observation) {
-  // The simulator rejects a command for a robot that is not on the field, and a team plays with
-  // at most the referee's max_allowed_bots (rules 8.4: a yellow card takes one robot off for
-  // 120 s, a red card for good). A robot that vision lost is gone; beyond the allowed number the
-  // team takes its highest ids off, the keeper last (as Susano's match does when it takes a
-  // robot off for a card, so the robot the AI gives up is the one that leaves).
+  // The simulator rejects a command for a robot that is not on the field: a robot that vision
+  // lost is gone, and beyond the referee's max_allowed_bots the team gives up the robots the
+  // match takes off for a card (common/robots_on_field.h).
   std::vector<TrackedRobot>& ours = world_.ours;
   const double absent = params_.strategies.robot_absent_after;
   std::erase_if(ours, [&](const TrackedRobot& r) { return world_.time - r.last_seen > absent; });
   if (!observation.referee) return;
-  const Referee_TeamInfo& info = observation.own_color == TeamColor::kBlue
-                                     ? observation.referee->blue()
-                                     : observation.referee->yellow();
-  if (!info.has_max_allowed_bots()) return;
-  const std::size_t allowed = info.max_allowed_bots();
-  while (ours.size() > allowed) {
-    // ours is ordered by id: the last robot that is not the keeper, else the keeper.
-    auto leaving = std::find_if(ours.rbegin(), ours.rend(),
-                                [&](const TrackedRobot& r) { return r.id != world_.our_keeper; });
-    if (leaving == ours.rend()) leaving = ours.rbegin();
-    ours.erase(std::next(leaving).base());
-  }
+  keep_allowed_robots(ours, *observation.referee, observation.own_color,
+                      [](const TrackedRobot& r) { return r.id; });
 }
 
 void SusanoAi::execute(const TeamFrame& frame, TeamCommand& command) {

@@ -6,6 +6,7 @@
 #include "common/field_geometry_proto.h"
 #include "common/geometry.h"
 #include "common/robot_specs.h"
+#include "common/robots_on_field.h"
 
 namespace susano::scenarios {
 
@@ -125,20 +126,11 @@ void ObservedWorld::update(const Observation& observation) {
 }
 
 void ObservedWorld::keep_allowed_robots(const Observation& observation) {
-  // A card takes a robot off (rules 8.4: at most max_allowed_bots play); the match takes the
-  // highest id but the keeper's. Vision keeps showing it for a moment as it is carried off, and
-  // a command for it would be rejected: the team gives it up at once.
+  // Vision keeps showing a carded robot for a moment as it is carried off, and a command for it
+  // would be rejected: the team gives it up at once.
   if (!observation.referee) return;
-  const Referee_TeamInfo& info = own_color_ == TeamColor::kBlue ? observation.referee->blue()
-                                                                : observation.referee->yellow();
-  if (!info.has_max_allowed_bots()) return;
-  const std::uint32_t keeper = info.goalkeeper();
-  while (own_.size() > info.max_allowed_bots()) {
-    auto leaving = std::find_if(own_.rbegin(), own_.rend(),
-                                [&](const SeenRobot& r) { return r.id.id != keeper; });
-    if (leaving == own_.rend()) leaving = own_.rbegin();
-    own_.erase(std::next(leaving).base());
-  }
+  susano::keep_allowed_robots(own_, *observation.referee, own_color_,
+                              [](const SeenRobot& r) { return r.id.id; });
 }
 
 void ObservedWorld::update_situation(const Observation& observation) {
