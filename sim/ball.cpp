@@ -145,42 +145,33 @@ void Ball::integrate_flight(double dt, const BallFloor& floor) {
     vz_ -= gravity_ * dt;
     return;
   }
-  if (floor.height > 0.0) {
-    hop_off_cover(floor);
-    return;
-  }
-  // Touchdown within this step: vertical speed at impact, then the fixed-loss hop.
-  const double vz_impact = std::sqrt(vz_ * vz_ + 2.0 * gravity_ * z_);
+  // Touchdown within this step, on the carpet or on a robot's cover: vertical speed at impact,
+  // then the fixed-loss hop.
+  const double vz_impact =
+      std::sqrt(vz_ * vz_ + 2.0 * gravity_ * std::max(0.0, z_ - floor.height));
   const auto& chip = model_.params().chip;
   const double damping_xy = hops_ == 0 ? chip.damping_xy_first_hop : chip.damping_xy_other_hops;
   ++hops_;
-  const Vec2 v_xy = velocity() * damping_xy;
-  body_->SetLinearVelocity(to_b2(v_xy));
+  Vec2 v_xy = velocity() * damping_xy;
   const double vz_bounce = vz_impact * chip.damping_z;
-  z_ = 0.0;
+  z_ = floor.height;
+  if (floor.height > 0.0) {
+    // The ball never comes to rest on a cover (it is small, round-edged and moves): it hops on
+    // at least min_hop_height and leaves at least kCoverRollOffSpeed away from the robot's
+    // centre, until it drops beside the robot.
+    const double off = v_xy.dot(floor.off);
+    if (off < kCoverRollOffSpeed) v_xy += (kCoverRollOffSpeed - off) * floor.off;
+    body_->SetLinearVelocity(to_b2(v_xy));
+    vz_ = std::max(vz_bounce, std::sqrt(2.0 * gravity_ * model_.params().min_hop_height));
+    return;
+  }
+  body_->SetLinearVelocity(to_b2(v_xy));
   if (vz_bounce * vz_bounce / (2.0 * gravity_) < model_.params().min_hop_height) {
     vz_ = 0.0;
     start_rolling(v_xy.norm());  // after the last hop the ball rolls (rolling phase only)
   } else {
     vz_ = vz_bounce;
   }
-}
-
-void Ball::hop_off_cover(const BallFloor& floor) {
-  // Touchdown on the cover: the hop of the carpet, but the ball never comes to rest up there (a
-  // cover is small, round-edged and moves): it hops on at least min_hop_height and leaves at
-  // least kCoverRollOffSpeed away from the robot's centre, until it drops beside the robot.
-  const double vz_impact = std::sqrt(vz_ * vz_ + 2.0 * gravity_ * std::max(0.0, z_ - floor.height));
-  const auto& chip = model_.params().chip;
-  const double damping_xy = hops_ == 0 ? chip.damping_xy_first_hop : chip.damping_xy_other_hops;
-  ++hops_;
-  Vec2 v_xy = velocity() * damping_xy;
-  const double off = v_xy.dot(floor.off);
-  if (off < kCoverRollOffSpeed) v_xy += (kCoverRollOffSpeed - off) * floor.off;
-  body_->SetLinearVelocity(to_b2(v_xy));
-  const double least_hop = std::sqrt(2.0 * gravity_ * model_.params().min_hop_height);
-  z_ = floor.height;
-  vz_ = std::max(vz_impact * chip.damping_z, least_hop);
 }
 
 void Ball::after_step() {

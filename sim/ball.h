@@ -59,7 +59,6 @@ class Ball {
   void start_sliding(double speed);
   void start_rolling(double speed);
   void integrate_flight(double dt, const BallFloor& floor);
-  void hop_off_cover(const BallFloor& floor);
 
   b2Body* body_;
   BallModel model_;
