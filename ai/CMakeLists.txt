@@ -19,6 +19,7 @@ add_library(susano_ai
   navigation/motion_constraints.cpp
   navigation/motion_control.cpp
   navigation/navigation_geometry.cpp
+  navigation/approach_speed_limit.cpp
   navigation/navigator.cpp
   navigation/obstacles.cpp
   navigation/path_planner.cpp

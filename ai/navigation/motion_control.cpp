@@ -159,11 +159,13 @@ MotionState MotionController::start_state(const TrackedRobot& robot, double time
 
 MotionCommand MotionController::follow(const MotionState& start, const Path& path,
                                        double orientation, const BangBangLimits& angular_limits,
-                                       double angular_emergency, double max_speed, bool may_hold) {
+                                       double angular_emergency, double max_speed, bool may_hold,
+                                       const ApproachLimits* approach) {
   MotionCommand c;
   c.velocity = path.velocity(params_.tick_period);
   const double speed = c.velocity.norm();
   if (speed > max_speed && speed > 0.0) c.velocity *= max_speed / speed;
+  if (approach != nullptr) c.velocity = approach->apply(c.velocity);
 
   // Hold on an arrived target until pushed (or sent) clearly away from it.
   const double distance = (path.final_position() - start.position).norm();

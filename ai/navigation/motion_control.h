@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "ai/bang_bang.h"
+#include "ai/navigation/approach_speed_limit.h"
 #include "ai/navigation/motion_command.h"
 #include "ai/navigation/path.h"
 #include "ai/world_state.h"
@@ -108,11 +109,12 @@ class MotionController {
   /// The command that follows `path` from `start` (its velocity one tick ahead, capped at
   /// `max_speed` [m/s]) and turns towards `orientation` [rad] by a bang-bang rotation under
   /// `angular_limits` (braking up to `angular_emergency` [rad/s^2] rather than overshooting).
-  /// With `may_hold`, a robot that has arrived holds still (see the params). The command is
-  /// remembered for the model.
+  /// With `may_hold`, a robot that has arrived holds still (see the params). With `approach`,
+  /// the velocity's parts towards opponents are cut to their limits. The command is remembered
+  /// for the model.
   MotionCommand follow(const MotionState& start, const Path& path, double orientation,
                        const BangBangLimits& angular_limits, double angular_emergency,
-                       double max_speed, bool may_hold);
+                       double max_speed, bool may_hold, const ApproachLimits* approach = nullptr);
 
   /// A command to brake to rest where the robot is (remembered for the model).
   MotionCommand brake(const MotionState& start);

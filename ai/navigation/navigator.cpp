@@ -203,10 +203,13 @@ MotionCommand Navigator::move(std::uint32_t id, const MoveRequest& request) {
                                       emergency_brake(specs_.limits, params_.motion), obstacles_,
                                       slot.memory, full_searches_ < params_.full_searches_per_tick);
   full_searches_ += plan.searched_all ? 1 : 0;
+  // Rules 8.4.2: never the faster robot in a crash (approach_speed_limit.h).
+  approach_limits(start.position, start.velocity, w.theirs, start.time - w.time,
+                  specs_.radius + w.field.max_robot_radius, params_.approach, approach_);
   const MotionCommand command = slot.motion.follow(
       start, plan.path, request.orientation, planning_angular_limits(specs_.limits, params_.motion),
       emergency_angular_brake(specs_.limits, params_.motion), limits.max_speed,
-      arrival_speed == 0.0);
+      arrival_speed == 0.0, &approach_);
 
   keep_path(slot, plan.path, start.time);
   const std::span<const Vec2> samples = planner_.samples();

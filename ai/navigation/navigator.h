@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 
+#include "ai/navigation/approach_speed_limit.h"
 #include "ai/navigation/motion_constraints.h"
 #include "ai/navigation/motion_control.h"
 #include "ai/navigation/obstacles.h"
@@ -64,6 +65,7 @@ struct NavigationParams {
   MotionControlParams motion;
   PathPlannerParams planner;
   ObstacleParams obstacles;
+  ApproachParams approach;
   /// Robots per tick whose path search may walk the whole ring (a fresh decision costs about
   /// three times a steady tick's search); the others keep their choice a tick longer. Bounds
   /// the worst tick when many robots are blocked at once.
@@ -118,6 +120,8 @@ class Navigator {
   /// The obstacles of the last move() (tests, annotations).
   const ObstacleSet& obstacles() const { return obstacles_; }
   const NavigationParams& params() const { return params_; }
+  /// The approach limits of the last move() (tests, annotations).
+  const ApproachLimits& last_approach_limits() const { return approach_; }
   const PathPlanner& planner() const { return planner_; }
 
  private:
@@ -151,6 +155,7 @@ class Navigator {
   std::array<Slot, kSlots> slots_;
   ObstacleSet obstacles_;
   ObstacleSet theirs_;  // the opponents, the same for every robot: built once per tick
+  ApproachLimits approach_;
   std::array<double, PathPlanner::kMaxSamples> times_{};    // [s] for sampling kept paths
   std::array<double, PathPlanner::kMaxSamples> scratch_{};  // for Path::sample
   const WorldState* world_ = nullptr;

@@ -17,6 +17,7 @@ susano_add_test(NAME ai_prediction_tests
 susano_add_test(NAME ai_navigation_tests
   SOURCES
     allocation_counter.cpp
+    navigation/approach_speed_limit_test.cpp
     navigation/detection_world.cpp
     navigation/motion_control_test.cpp
     navigation/navigation_lockstep_test.cpp

@@ -72,6 +72,11 @@ class Lockstep {
     }
   }
 
+  /// Commands an opponent (yellow) for the next tick's steps.
+  void command_theirs(const RobotCommand& c) {
+    ASSERT_FALSE(sim_.command(TeamColor::kYellow, c).has_value());
+  }
+
   const WorldState& world() const { return world_.world(); }
   const TeamFrame& frame() const { return world_.frame(); }
   const std::vector<sim::SimEvent>& events() const { return events_; }
