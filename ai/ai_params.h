@@ -38,7 +38,8 @@ struct FormationParams {
   double supporter_ball_gap = 1.0;
   /// [m] kept from the field lines by formation spots.
   double field_margin = 0.3;
-  /// [m] from the centre line at kickoffs: our robots wait this far into our half.
+  /// [m] supporters wait this far behind the line a kickoff (the centre line) or a penalty holds
+  /// them behind.
   double kickoff_depth = 0.6;
   /// [m] robots at a penalty stand this much farther than the rules' 1 m behind the ball.
   double penalty_extra_distance = 0.35;

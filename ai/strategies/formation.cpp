@@ -85,6 +85,28 @@ double segment_segment_distance(const Vec2& p, const Vec2& q, const Segment& s) 
   return std::min({s.distance_to(p), s.distance_to(q), pq.distance_to(s.a), pq.distance_to(s.b)});
 }
 
+/// A supporter's spot as the rules of this tick's situation let it stand: kickoff_depth behind
+/// the line a kickoff or penalty holds the robots behind, and, while the ball is not in play,
+/// no nearer the ball than a wall robot (the rules' 0.5 m in STOP and their set pieces; at ours
+/// it is the kicker's ball: a robot on its way past would push it, a touch the referee counts).
+Vec2 legal_supporter_spot(const StrategyContext& context, const Vec2& spot) {
+  const WorldState& world = context.world;
+  const FormationParams& fp = context.params.strategies.formation;
+  const MotionConstraints c = rule_constraints(world.situation, false, world, context.params.rules);
+  Vec2 p = spot;
+  if (c.max_x) p.x() = std::min(p.x(), *c.max_x - fp.kickoff_depth);
+  if (c.min_x) p.x() = std::max(p.x(), *c.min_x + fp.kickoff_depth);
+  if (world.situation == GameSituation::kRunning || !world.ball.visible) return p;
+  const Vec2 off = p - world.ball.position;
+  if (off.norm() >= fp.wall_distance) return p;
+  // Out along the line from the ball (towards our goal when the spot is on the ball).
+  const Vec2 goal = world.field.goal_center(-1) - world.ball.position;
+  const Vec2 dir = off.norm() > 1e-6 ? Vec2(off.normalized())
+                   : goal.norm() > 1e-6 ? Vec2(goal.normalized())
+                                        : Vec2(-1.0, 0.0);
+  return world.ball.position + fp.wall_distance * dir;
+}
+
 }  // namespace
 
 Vec2 inside_field(const FieldGeometry& field, const Vec2& p, double margin) {
@@ -188,7 +210,7 @@ void add_formation_roles(RoleTable& table, const StrategyContext& context, const
   }
   for (int i = 0; i < supporters; ++i) {
     table.add(kSupporterRoleKey + static_cast<std::uint32_t>(i), tier + 1,
-              supporter_spot(field, ball, i, shape.attacking, fp));
+              legal_supporter_spot(context, supporter_spot(field, ball, i, shape.attacking, fp)));
   }
 }
 
@@ -200,6 +222,9 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
     if (context.is_keeper(robot) || plan.find(robot.id) != nullptr) continue;
     MotionConstraints c = context.rules_for(robot);
     if (keep_off) c.keep_off = keep_off;
+    // Not in play, the ball is nobody's to touch but the kicker's or the placer's (a push by a
+    // robot on its way is a touch: the kicker's next one is a double touch, rules 8.2).
+    if (context.world.situation != GameSituation::kRunning) c.avoid_ball = true;
     if (context.memory.banned(robot.id)) {
       // The kicker of our set piece must not touch the ball again (rules 8.2).
       c.ball_distance = std::max(c.ball_distance.value_or(0.0),
@@ -214,6 +239,17 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
       const double clearance = keep_off->distance + context.params.robot.radius +
                                context.params.navigation.obstacles.rule_margin;
       target = outside_corridor(context, keep_off->segment, clearance, target, robot.position);
+    }
+    if (c.ball_distance && context.world.ball.visible) {
+      // Inside the ball's circle (the ball was put down next to the robot, or rolls on in
+      // STOP), the navigation would take the straight way to a spot beyond the ball, through
+      // it: the nearest way out first. Measured along the ball's path to where it comes to
+      // rest, so that a robot standing in its way steps aside before it arrives.
+      const Vec2 rest = context.ball.at(context.ball.stop_time()).position;
+      const double clearance = *c.ball_distance + context.params.robot.radius +
+                               context.params.navigation.obstacles.rule_margin;
+      target = outside_corridor(context, Segment{context.world.ball.position, rest}, clearance,
+                                target, robot.position);
     }
     context.skills.begin(robot.id, "MovePos");
     plan.add(robot.id, "MovePos", move_facing_ball(pc, target));

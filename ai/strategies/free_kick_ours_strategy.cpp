@@ -30,6 +30,7 @@ void FreeKickOursStrategy::plan(StrategyContext& context, TeamPlan& plan) {
   shape.defenders = context.params.strategies.defenders_attacking;
   shape.attacking = true;
   add_formation_roles(table_, context, ball, others, shape, 1);
+  if (kicker >= 0) keep_kicker(context, table_, kicker);
   table_.solve(context);
   if (kicker >= 0) plan_kicker(context, table_, kicker, false, true, plan);
   plan_formation(context, table_, plan);

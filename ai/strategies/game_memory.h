@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "ai/ai_params.h"
 #include "ai/world_state.h"
@@ -34,6 +35,11 @@ class GameMemory {
   void set_kicker(std::uint32_t id) {
     kicker_ = id;
     has_kicker_ = true;
+  }
+  /// The robot taking our set piece now, once one was set in this set piece (its preparation
+  /// included).
+  std::optional<std::uint32_t> kicker() const {
+    return has_kicker_ ? std::optional<std::uint32_t>(kicker_) : std::nullopt;
   }
   /// A pass to `receiver` at `point` was kicked at `time` [s].
   void start_pass(std::uint32_t receiver, const Vec2& point, double time) {

@@ -20,6 +20,7 @@ void KickoffOursStrategy::plan(StrategyContext& context, TeamPlan& plan) {
   FormationShape shape;
   shape.defenders = context.params.strategies.defenders_defending;
   add_formation_roles(table_, context, ball, field_robot_count(context) - 1, shape, 1);
+  keep_kicker(context, table_, kicker);
   table_.solve(context);
   const bool wait = world.situation != GameSituation::kOurKickoff;
   plan_kicker(context, table_, kicker, wait, true, plan);

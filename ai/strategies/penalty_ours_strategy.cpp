@@ -27,6 +27,7 @@ void PenaltyOursStrategy::plan(StrategyContext& context, TeamPlan& plan) {
     table_.add(kLineRoleKey + static_cast<std::uint32_t>(i), 1,
                inside_field(world.field, spot, fp.field_margin));
   }
+  keep_kicker(context, table_, kicker);
   table_.solve(context);
   plan_kicker(context, table_, kicker, world.situation != GameSituation::kOurPenalty, false, plan);
   plan_formation(context, table_, plan);

@@ -12,6 +12,18 @@ Vec2 kicker_spot(const Vec2& ball, const Vec2& aim) {
   return ball - kKickerWaitDistance * dir;
 }
 
+void keep_kicker(const StrategyContext& context, RoleTable& table, int role) {
+  const GameSituation s = context.world.situation;
+  const bool kicking = s == GameSituation::kOurKickoff || s == GameSituation::kOurFreeKick ||
+                       s == GameSituation::kOurPenalty;
+  const std::optional<std::uint32_t> kicker = context.memory.kicker();
+  if (!kicking || !kicker || context.ours(*kicker) == nullptr) return;
+  const auto& ours = context.world.ours;
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    if (ours[i].id != *kicker) table.exclude(role, static_cast<int>(i));
+  }
+}
+
 std::optional<std::uint32_t> plan_kicker(StrategyContext& context, const RoleTable& table, int role,
                                          bool wait, bool passes, TeamPlan& plan) {
   const int index = table.robot_of(role);

@@ -40,10 +40,14 @@ BallTacticResult kick_ball(StrategyContext& context, const TrackedRobot& robot,
   // The tactic name is the held one while it holds, so that the plays keep their state.
   RobotSkills& s = context.skills.of(robot.id);
   KickChoice choice = fresh;
+  // A strike under way is never given up for a new decision: the play would start over with
+  // the robot driving into the ball, its kicker disarmed (a push: at our set piece the touch
+  // that makes the kick a double touch).
   const bool holding =
       s.held.valid &&
       (s.tactic == "MovePosShoot" || s.tactic == "SendPass" || s.tactic == "DrawBall") &&
-      (now - s.held.since < ap.decision_hold || same_decision(s.held, fresh, ap.aim_tolerance));
+      (s.kick.striking() || now - s.held.since < ap.decision_hold ||
+       same_decision(s.held, fresh, ap.aim_tolerance));
   if (holding) {
     choice.goal = s.held.goal;
     choice.tactic = s.held.tactic;
