@@ -42,6 +42,32 @@ constexpr double kKeeperHeldTimeA = 5.0;   // [s] rules 8.4.1, Division A
 constexpr double kKeeperHeldTimeB = 10.0;  // [s] Division B
 
 /// The direction [unit] from `ball` [m] to `to` [m] (+x when they coincide).
+/// [m] the keeper's spot lies this far beyond the navigation's clearance from a ball it must
+/// keep off (beyond the planner's hysteresis margin, so that the spot is not moved again).
+constexpr double kBallZoneExtra = 0.04;
+
+/// `spot` [m], or, when nearer `ball` [m] than `clearance` [m], the point that far out from the
+/// ball on the same side; one behind our goal line slides along it instead (a ball rolled into
+/// our defense area in STOP: the keeper's usual spot between it and the goal is next to it, and
+/// the navigation, keeping off the ball, sent the keeper round in circles).
+Vec2 away_from_ball(const FieldGeometry& field, const Vec2& ball, const Vec2& spot,
+                    double clearance, double radius) {
+  const Vec2 off = spot - ball;
+  if (off.norm() >= clearance) return spot;
+  const Vec2 to_goal = field.goal_center(-1) - ball;
+  const Vec2 dir = off.norm() > 1e-6       ? Vec2(off.normalized())
+                   : to_goal.norm() > 1e-6 ? Vec2(to_goal.normalized())
+                                           : Vec2(-1.0, 0.0);
+  Vec2 p = ball + clearance * dir;
+  const double line = -field.half_length() + radius;
+  if (p.x() < line) {
+    const double dx = std::max(ball.x() - line, 0.0);
+    const double dy = std::sqrt(std::max(clearance * clearance - dx * dx, 0.0));
+    p = Vec2(line, ball.y() + (ball.y() > 0.0 ? -dy : dy));
+  }
+  return p;
+}
+
 Vec2 direction(const Vec2& ball, const Vec2& to) {
   const Vec2 d = to - ball;
   const double n = d.norm();
@@ -192,7 +218,16 @@ GoalieDecision goalie(StrategyContext& context, const TrackedRobot& keeper, bool
   }
   context.skills.begin(keeper.id, "Goalie");
   const GoaliePosition gpos = goalie_position(world.field, ball, gp);
-  d.command = move_facing_ball(pc, gpos.position);
+  Vec2 spot = gpos.position;
+  if (constraints.ball_distance) {
+    const double clearance = *constraints.ball_distance + context.params.robot.radius +
+                             context.params.navigation.obstacles.rule_margin + kBallZoneExtra;
+    // From where a ball still rolling comes to rest too, so that the keeper is not in its way.
+    const Vec2 rest = context.ball.at(context.ball.stop_time()).position;
+    spot = away_from_ball(world.field, rest, spot, clearance, context.params.robot.radius);
+    spot = away_from_ball(world.field, ball, spot, clearance, context.params.robot.radius);
+  }
+  d.command = move_facing_ball(pc, spot);
   return d;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 
 #include "ai/susano_ai.h"
 #include "ai_match.h"
@@ -359,6 +360,86 @@ TEST_P(Situations, TheirPenaltyWithTheBallNotYetAtTheMarkKeepsOutOfTheGoal) {
     EXPECT_LT(robot.position.x(), h.field().half_length() - h.field().defense_area_depth)
         << robot.id.id << " at " << robot.position.transpose();
   }
+}
+
+TEST_P(Situations, OurKickoffLeavesTheBallToItsKicker) {
+  // Division A: enough supporters that one of the defensive spots, (0.15, 0) of the half
+  // length, lies beyond the half line behind the ball; held back by the half line it stood
+  // next to the ball, and a robot swapping roles with the kicker on its way pushed the ball
+  // (chaser seed 2: a double touch).
+  Harness h(GetParam(), "still", Division::kA);
+  h.place_ball(0.0, 0.0);
+  h.run(3.0);
+  h.command(Referee_Command_PREPARE_KICKOFF_BLUE);
+  const double r = AiParams{}.robot.radius;
+  int most_near = 0;
+  bool started = false, moved = false;
+  for (int i = 0; i < static_cast<int>(25.0 / kTick) && !moved; ++i) {
+    h.match.tick();
+    started = started || h.match.referee().command() == Referee_Command_NORMAL_START;
+    moved = (h.ball() - Vec2::Zero()).norm() > 0.1;
+    int near = 0;  // robots of ours (the keeper apart) whose side is within 0.3 m of the ball
+    for (const sim::RobotState& robot : h.match.simulator().robots()) {
+      if (robot.id.team != TeamColor::kBlue || robot.id.id == h.keeper()) continue;
+      near += (robot.position - h.ball()).norm() - r < 0.3;
+    }
+    if (!moved) most_near = std::max(most_near, near);
+  }
+  EXPECT_TRUE(started);
+  EXPECT_TRUE(moved);
+  EXPECT_EQ(most_near, 1);  // the kicker only
+  h.run(2.0);
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
+TEST_P(Situations, StopRobotsStepOutOfARollingBallsPath) {
+  // A ball still rolling after STOP runs into the formation robots standing where it comes to
+  // rest, unless they step out of its way (the known cause of chaser seeds 1-6's 48 ticks
+  // within 0.5 m; this case, one robot in the way, the navigation got right already).
+  Harness h(GetParam(), "still");
+  h.place_ball(-0.5, 0.0);
+  h.command(Referee_Command_STOP);
+  h.run(5.0);
+  // A robot of ours (not the keeper), and a ball rolled at it from 2 m that would stop at
+  // its centre, along a way that no other robot is near.
+  constexpr double kRollDistance = 2.0;  // [m]
+  constexpr double kFreeWay = 0.4;       // [m] from the ball's way to the other robots' centres
+  const auto& robots = h.match.simulator().robots();
+  std::optional<Vec2> at, dir;
+  for (const sim::RobotState& robot : robots) {
+    if (at || robot.id.team != TeamColor::kBlue || robot.id.id == h.keeper()) continue;
+    for (int k = 0; k < 8 && !at; ++k) {
+      const Vec2 d = unit_vector(k * kPi / 4.0);
+      const Segment way{robot.position + kRollDistance * d, robot.position};
+      bool free = h.field().field_area().contains(way.a, 0.3);
+      for (const sim::RobotState& other : robots) {
+        if (&other != &robot && way.distance_to(other.position) < kFreeWay) free = false;
+      }
+      if (free) {
+        at = robot.position;
+        dir = d;
+      }
+    }
+  }
+  ASSERT_TRUE(at.has_value());
+  const double speed = BallModel().kick_speed_for(kRollDistance, 0.0);
+  sim::BallTeleport b;
+  const Vec2 from = *at + kRollDistance * *dir;
+  b.x = from.x();
+  b.y = from.y();
+  b.z = 0.0;
+  b.vx = -speed * dir->x();
+  b.vy = -speed * dir->y();
+  b.vz = 0.0;
+  ASSERT_FALSE(h.match.teleport_ball(b).has_value());
+  const double r = AiParams{}.robot.radius;
+  double closest = 1e9;
+  h.run_checking(6.0, [&](const sim::RobotState& robot) {
+    closest = std::min(closest, (robot.position - h.ball()).norm() - r);
+  });
+  EXPECT_GE(closest, 0.5 - 0.05) << "ball at " << h.ball().transpose();
+  EXPECT_EQ(h.rules.report().stop_too_close, 0) << h.rules.report().describe();
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Situations, ::testing::Values(1u, 2u, 3u));
