@@ -59,8 +59,8 @@ constexpr double kCorridorRoleWeight = 0.25;
 constexpr double kCorridorCrossingCost = 10.0;
 
 /// True where the navigation lets a field robot's centre stand: inside the walls, off both
-/// goals and both defense areas, with the navigation's margins.
-bool standable(const StrategyContext& context, const Vec2& p) {
+/// goals and both defense areas (ours allowed to the keeper), with the navigation's margins.
+bool standable(const StrategyContext& context, const Vec2& p, bool keeper) {
   const FieldGeometry& field = context.world.field;
   const ObstacleParams& op = context.params.navigation.obstacles;
   const double r = context.params.robot.radius;
@@ -69,6 +69,7 @@ bool standable(const StrategyContext& context, const Vec2& p) {
   if (!carpet.grown(-wall).contains(p)) return false;
   for (int side : {-1, 1}) {
     if (goal_area(field, side).grown(wall).contains(p)) return false;
+    if (keeper && side < 0) continue;
     if (defense_area(field, side).grown(r + op.rule_margin).contains(p)) return false;
   }
   return true;
@@ -154,7 +155,7 @@ Vec2 supporter_spot(const FieldGeometry& field, const Vec2& ball, int index, boo
 }
 
 Vec2 outside_corridor(const StrategyContext& context, const Segment& corridor, double clearance,
-                      const Vec2& wanted, const Vec2& robot) {
+                      const Vec2& wanted, const Vec2& robot, bool keeper) {
   const double radius = clearance + kCorridorExitExtra;
   const bool robot_inside = corridor.distance_to(robot) < clearance;
   if (!robot_inside && corridor.distance_to(wanted) >= clearance) return wanted;
@@ -164,7 +165,7 @@ Vec2 outside_corridor(const StrategyContext& context, const Segment& corridor, d
   Vec2 best = wanted;
   double best_cost = std::numeric_limits<double>::infinity();
   const auto consider = [&](const Vec2& c) {
-    if (!standable(context, c)) return;
+    if (!standable(context, c, keeper)) return;
     double cost;
     if (robot_inside) {
       cost = (c - robot).norm() + kCorridorRoleWeight * (c - wanted).norm();

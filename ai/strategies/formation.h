@@ -43,11 +43,12 @@ Vec2 supporter_spot(const FieldGeometry& field, const Vec2& ball, int index, boo
 
 /// A spot near `wanted` [m] outside the stadium of `clearance` [m] (to the robot's centre)
 /// around `corridor` and where the navigation lets a field robot stand (inside the walls, off
-/// the goals and both defense areas): `wanted` itself when it is such a spot. A robot at
+/// the goals and both defense areas, ours allowed to the `keeper`): `wanted` itself when it is
+/// such a spot. A robot at
 /// `robot` [m] inside the stadium gets the nearest way out (the rules give it 2 s, rules
 /// 8.4.3); one outside gets a spot on its own side, not across the corridor.
 Vec2 outside_corridor(const StrategyContext& context, const Segment& corridor, double clearance,
-                      const Vec2& wanted, const Vec2& robot);
+                      const Vec2& wanted, const Vec2& robot, bool keeper = false);
 
 /// How many robots of each kind a formation gets.
 struct FormationShape {

@@ -13,9 +13,23 @@ constexpr double kPlacementCorridorMargin = 0.15;
 
 void FormationStrategy::plan(StrategyContext& context, TeamPlan& plan) {
   const WorldState& world = context.world;
+  const bool their_placement = anchor_ == FormationAnchor::kPlacementPosition &&
+                               world.designated_position &&
+                               world.situation == GameSituation::kTheirPlacement;
+  const double corridor_distance =
+      context.params.rules.placement_corridor_distance + kPlacementCorridorMargin;
   for (const TrackedRobot& r : world.ours) {
     if (context.is_keeper(r)) {
-      const GoalieDecision g = goalie(context, r, false);
+      GoalieDecision g = goalie(context, r, false);
+      if (their_placement) {
+        // The keeper too: a ball behind our goal line placed along it has the corridor between
+        // a keeper that went there for it and the field (chaser seed 5: booked after 2 s).
+        const double clearance = corridor_distance + context.params.robot.radius +
+                                 context.params.navigation.obstacles.rule_margin;
+        g.command.move.target =
+            outside_corridor(context, Segment{world.ball.position, *world.designated_position},
+                             clearance, g.command.move.target, r.position, true);
+      }
       plan.add(r.id, g.tactic, g.command, PlanOrder::kKeeper);
     }
   }

@@ -343,6 +343,32 @@ TEST_P(Situations, TheirPlacementAlongOurGoalLineLeavesTheCorridorOnTheFieldSide
   EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
 }
 
+TEST_P(Situations, TheirPlacementFromBehindOurGoalLineGetsTheKeeperOutOfTheCorridor) {
+  Harness h(GetParam(), "still", Division::kA);
+  // The ball on our goal line beside the goal, our keeper just behind it (it went there to
+  // clear it), the target up the goal line: the corridor lies between the keeper and the field
+  // (chaser seed 5, 1082 s: the keeper stayed in it and was booked).
+  const double line = -h.field().half_length();
+  const Vec2 ball(line + 0.03, 0.92);
+  h.place_ball(ball.x(), ball.y());
+  sim::RobotTeleport k;
+  k.id = RobotId{TeamColor::kBlue, h.keeper()};
+  k.x = line - 0.01;
+  k.y = 1.03;
+  k.orientation = 0.0;
+  ASSERT_FALSE(h.match.teleport_robot(k).has_value());
+  const Vec2 target(line + 0.2, 2.8);
+  h.command(Referee_Command_BALL_PLACEMENT_YELLOW, target);
+  h.run(kGrace);
+  const double r = AiParams{}.robot.radius;
+  h.run_checking(3.0, [&](const sim::RobotState& robot) {
+    if (robot.id.id != h.keeper()) return;
+    const double side = Segment{h.ball(), target}.distance_to(robot.position) - r;
+    EXPECT_GE(side, 0.5 - 0.02) << "keeper at " << robot.position.transpose();
+  });
+  EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
+}
+
 TEST_P(Situations, TheirPenaltyWithTheBallNotYetAtTheMarkKeepsOutOfTheGoal) {
   Harness h(GetParam(), "still");
   // The ball still at the far end (it is being brought to the mark): 1 m behind it would be
