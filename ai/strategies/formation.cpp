@@ -75,6 +75,23 @@ bool standable(const StrategyContext& context, const Vec2& p, bool keeper) {
   return true;
 }
 
+/// [m] a robot in a goal first aims this far beyond the defense area in front of it.
+constexpr double kGoalExitGap = 0.3;
+
+/// For a robot whose centre is in a goal (chasing the ball, or pushed there): the spot straight
+/// out of the goal mouth, in front of that goal's defense area. The navigation keeps robots off
+/// the goals and, starting inside one, found no way out: the robot stayed there.
+std::optional<Vec2> goal_exit(const StrategyContext& context, const Vec2& robot) {
+  const FieldGeometry& field = context.world.field;
+  for (int side : {-1, 1}) {
+    if (!goal_area(field, side).contains(robot)) continue;
+    const double x = side * (field.half_length() - field.defense_area_depth - kGoalExitGap);
+    const double y_max = field.goal_width / 2.0 - context.params.robot.radius;
+    return Vec2(x, std::clamp(robot.y(), -y_max, y_max));
+  }
+  return std::nullopt;
+}
+
 /// Distance [m] between the segment from p to q and `s` (zero when they cross).
 double segment_segment_distance(const Vec2& p, const Vec2& q, const Segment& s) {
   const auto cross = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
@@ -231,7 +248,6 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
       c.ball_distance = std::max(c.ball_distance.value_or(0.0),
                                  context.params.strategies.attack.banned_ball_distance);
     }
-    const PlayContext pc = context.play_context(robot, c);
     const int role = table.role_of(static_cast<int>(i));
     Vec2 target = role >= 0 ? table.target(role) : robot.position;
     if (keep_off && context.world.situation == GameSituation::kTheirPlacement) {
@@ -252,6 +268,14 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
       target = outside_corridor(context, Segment{context.world.ball.position, rest}, clearance,
                                 target, robot.position);
     }
+    if (const std::optional<Vec2> exit = goal_exit(context, robot.position)) {
+      // Straight out across the defense area in front of the goal: kept off it, the robot
+      // would find no way out (it must cross it; in STOP it is too close to it already).
+      target = *exit;
+      c.avoid_opponent_defense_area = false;
+      c.opponent_defense_area_distance = 0.0;
+    }
+    const PlayContext pc = context.play_context(robot, c);
     context.skills.begin(robot.id, "MovePos");
     plan.add(robot.id, "MovePos", move_facing_ball(pc, target));
   }

@@ -369,6 +369,30 @@ TEST_P(Situations, TheirPlacementFromBehindOurGoalLineGetsTheKeeperOutOfTheCorri
   EXPECT_EQ(h.fouls(), 0) << h.rules.report().describe();
 }
 
+TEST_P(Situations, ARobotInTheirGoalComesOut) {
+  // Chasing the ball, a robot can end up in the opponent's goal; the navigation keeps robots
+  // off the goals, and one inside never found the way out (chaser seed 6: the rest of the
+  // match there, booked for standing at their defense area in STOP).
+  Harness h(GetParam(), "still", Division::kA);
+  h.place_ball(-3.0, -2.0);
+  h.command(Referee_Command_STOP);
+  h.run(3.0);
+  const double line = h.field().half_length();
+  std::uint32_t id = h.keeper() == 1 ? 2 : 1;
+  sim::RobotTeleport t;
+  t.id = RobotId{TeamColor::kBlue, id};
+  t.x = line + 0.09;
+  t.y = 0.76;
+  t.orientation = 0.0;
+  ASSERT_FALSE(h.match.teleport_robot(t).has_value());
+  h.run(5.0);
+  for (const sim::RobotState& robot : h.match.simulator().robots()) {
+    if (robot.id.team != TeamColor::kBlue || robot.id.id != id) continue;
+    EXPECT_LT(robot.position.x(), line - h.field().defense_area_depth)
+        << "at " << robot.position.transpose();
+  }
+}
+
 TEST_P(Situations, TheirPenaltyWithTheBallNotYetAtTheMarkKeepsOutOfTheGoal) {
   Harness h(GetParam(), "still");
   // The ball still at the far end (it is being brought to the mark): 1 m behind it would be
