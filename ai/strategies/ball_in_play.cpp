@@ -58,7 +58,11 @@ GameSituation BallInPlay::update(const WorldState& world) {
       // cameras saw for a few frames); a kicked ball is seen moving before it comes to rest.
       start_ = world.ball.position;
     } else if (moved > limit) {
-      in_play_ = true;
+      if (side > 0 || world.ball.velocity.norm() > params_.their_kick_speed) {
+        in_play_ = true;
+      } else if (resting) {
+        start_ = world.ball.position;
+      }
     }
   }
   return in_play_ ? GameSituation::kRunning : s;

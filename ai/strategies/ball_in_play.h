@@ -31,6 +31,13 @@ struct BallInPlayParams {
   /// [m] a ball seen at rest farther than this from where it was watched was never there: it is
   /// watched from its new place (a kick moves it faster than anchor_speed first).
   double max_resting_jump = 0.5;
+  /// [m/s] after theirs, a displaced ball counts as in play only when seen moving faster than
+  /// this (a kick is); one seen displaced but slower was watched from the wrong place: it is
+  /// watched from where it lies once at rest. The tracker carries a ball hidden by their kicker
+  /// along with it, and as the kicker backs off the first sightings can lie off the ball (ai
+  /// vs ai B seed 8, 912.4 s: watched from 0.1 m off a ball that never moved, taken as kicked,
+  /// and our robot that went for it booked at the kick point).
+  double their_kick_speed = 0.6;
 };
 
 /// Follows the situation and the ball tick by tick.

@@ -78,6 +78,7 @@ susano_add_test(NAME ai_strategy_tests
   SOURCES
     allocation_counter.cpp
     strategies/ai_match.cpp
+    strategies/ball_in_play_test.cpp
     strategies/situations_test.cpp
     strategies/super_strategy_test.cpp
     strategies/whole_match_test.cpp
