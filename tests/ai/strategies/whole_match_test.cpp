@@ -105,12 +105,12 @@ TEST(WholeMatch, AiAgainstAiDivisionB) {
   // Known gaps (docs/ai.md): a formation robot can stand closer than 0.5 m to a ball that rolls
   // on into it after STOP (measured 0 ticks at this seed, 97 and 69 in one match of seeds 9-16;
   // the referee books no foul for it), and balls behind a goal line beside or behind the goal
-  // are not always fetched (measured 28 of 31 and 26 of 28 placed at this seed; 292 of 317, 92 %,
+  // are not always fetched (measured 29 of 30 and 27 of 28 placed at this seed; 314 of 339, 93 %,
   // over seeds 1-6, both teams); an occasional crash or interference at their placement
-  // (measured 2 and 1 at this seed).
+  // (measured 0 and 1 at this seed).
   constexpr int kKnownStopTooCloseTicks = 5;
   constexpr int kKnownPlacementPercent = 85;
-  constexpr int kKnownRuleFouls = 2;
+  constexpr int kKnownRuleFouls = 1;
   expect_legal(p.blue, kKnownRuleFouls + 1, kKnownStopTooCloseTicks, kKnownRuleFouls);
   expect_legal(p.yellow, kKnownRuleFouls + 1, kKnownStopTooCloseTicks, kKnownRuleFouls);
   expect_places(p.blue, kKnownPlacementPercent);
@@ -121,11 +121,13 @@ TEST(WholeMatch, AiAgainstChaserDivisionA) {
   const Played p = play(Division::kA, "chaser", 3);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
   // Known gaps (docs/ai.md): balls in the opponent's goal, or behind its goal line beside it,
-  // are not always fetched in time (measured 29 of 33 at this seed; 142 of 152, 93 %, over seeds
-  // 1-6), an occasional crash, defender in our area or at the kick point (measured 1 crash).
+  // are not always fetched in time (measured 27 of 28 at this seed; 137 of 148, 93 %, over seeds
+  // 1-6), an occasional crash, or a defender pushed into our area by the chasers' crowd
+  // (measured 1 defender in the area).
   constexpr int kKnownRuleFouls = 2;
-  // The kick play's push before its strike counted as a first touch (docs/ai.md; measured 0-4).
-  constexpr int kKnownDoubleTouches = 4;
+  // A set piece's kicker pushed about in a crowd after its kick (docs/ai.md; measured 0 at this
+  // seed, 1 over seeds 1-12; 9 over seeds 1-6 before the kicker kept its role and its strike).
+  constexpr int kKnownDoubleTouches = 1;
   constexpr int kKnownPlacementPercent = 85;
   expect_legal(p.blue, kKnownRuleFouls + kKnownDoubleTouches, 0, kKnownRuleFouls);
   expect_places(p.blue, kKnownPlacementPercent);
