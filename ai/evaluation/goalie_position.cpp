@@ -87,7 +87,12 @@ Vec2 shot_block_point(const BallTrajectory& ball, const GoalCrossing& crossing, 
 ClearDecision ball_to_clear(const FieldGeometry& field, const TrackedBall& ball,
                             const GoalieParams& params) {
   ClearDecision d;
-  d.in_area = field.in_defense_area(-1, ball.position, -params.clear_area_margin);
+  // A ball seen just behind our goal line but not out (rules: on the line is in) is still the
+  // keeper's: the referee counts it in the area (a ball at rest on the goal line beside the
+  // goal, seen 2 cm behind it, was left there until KEEPER_HELD_BALL; chaser A seed 12).
+  Vec2 p = ball.position;
+  if (!field.ball_out(p)) p.x() = std::max(p.x(), -field.half_length());
+  d.in_area = field.in_defense_area(-1, p, -params.clear_area_margin);
   d.slow = ball.velocity.norm() <= params.clear_max_speed;
   d.clear = ball.visible && !ball.flying && d.in_area && d.slow;
   return d;

@@ -123,5 +123,20 @@ TEST(ClearBall, SlowBallInOurDefenseArea) {
   EXPECT_FALSE(ball_to_clear(field(), ball).clear);
 }
 
+TEST(ClearBall, ABallOnOurGoalLineSeenJustBehindItIsStillTheKeepers) {
+  // On the line is in (rules); the tracker sees such a ball a little off, here 1.6 cm behind
+  // the line's outer edge beside the goal: the referee counts it in our area.
+  TrackedBall ball;
+  ball.visible = true;
+  const double line = -field().half_length() - field().line_thickness / 2.0;
+  ball.position = Vec2(line - 0.016, 0.8);
+  ASSERT_FALSE(field().ball_out(ball.position));
+  EXPECT_TRUE(ball_to_clear(field(), ball).clear);
+  // Out: not the keeper's to clear.
+  ball.position = Vec2(line - field().ball_radius - 0.01, 0.8);
+  ASSERT_TRUE(field().ball_out(ball.position));
+  EXPECT_FALSE(ball_to_clear(field(), ball).in_area);
+}
+
 }  // namespace
 }  // namespace susano::ai
