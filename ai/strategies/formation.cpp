@@ -59,8 +59,8 @@ constexpr double kCorridorRoleWeight = 0.25;
 constexpr double kCorridorCrossingCost = 10.0;
 
 /// True where the navigation lets a field robot's centre stand: inside the walls, off both
-/// goals and both defense areas, with the navigation's margins.
-bool standable(const StrategyContext& context, const Vec2& p) {
+/// goals and both defense areas (ours allowed to the keeper), with the navigation's margins.
+bool standable(const StrategyContext& context, const Vec2& p, bool keeper) {
   const FieldGeometry& field = context.world.field;
   const ObstacleParams& op = context.params.navigation.obstacles;
   const double r = context.params.robot.radius;
@@ -69,9 +69,27 @@ bool standable(const StrategyContext& context, const Vec2& p) {
   if (!carpet.grown(-wall).contains(p)) return false;
   for (int side : {-1, 1}) {
     if (goal_area(field, side).grown(wall).contains(p)) return false;
+    if (keeper && side < 0) continue;
     if (defense_area(field, side).grown(r + op.rule_margin).contains(p)) return false;
   }
   return true;
+}
+
+/// [m] a robot in a goal first aims this far beyond the defense area in front of it.
+constexpr double kGoalExitGap = 0.3;
+
+/// For a robot whose centre is in a goal (chasing the ball, or pushed there): the spot straight
+/// out of the goal mouth, in front of that goal's defense area. The navigation keeps robots off
+/// the goals and, starting inside one, found no way out: the robot stayed there.
+std::optional<Vec2> goal_exit(const StrategyContext& context, const Vec2& robot) {
+  const FieldGeometry& field = context.world.field;
+  for (int side : {-1, 1}) {
+    if (!goal_area(field, side).contains(robot)) continue;
+    const double x = side * (field.half_length() - field.defense_area_depth - kGoalExitGap);
+    const double y_max = field.goal_width / 2.0 - context.params.robot.radius;
+    return Vec2(x, std::clamp(robot.y(), -y_max, y_max));
+  }
+  return std::nullopt;
 }
 
 /// Distance [m] between the segment from p to q and `s` (zero when they cross).
@@ -83,6 +101,28 @@ double segment_segment_distance(const Vec2& p, const Vec2& q, const Segment& s) 
   if (((c1 > 0.0) != (c2 > 0.0)) && ((c3 > 0.0) != (c4 > 0.0))) return 0.0;
   const Segment pq{p, q};
   return std::min({s.distance_to(p), s.distance_to(q), pq.distance_to(s.a), pq.distance_to(s.b)});
+}
+
+/// A supporter's spot as the rules of this tick's situation let it stand: kickoff_depth behind
+/// the line a kickoff or penalty holds the robots behind, and, while the ball is not in play,
+/// no nearer the ball than a wall robot (the rules' 0.5 m in STOP and their set pieces; at ours
+/// it is the kicker's ball: a robot on its way past would push it, a touch the referee counts).
+Vec2 legal_supporter_spot(const StrategyContext& context, const Vec2& spot) {
+  const WorldState& world = context.world;
+  const FormationParams& fp = context.params.strategies.formation;
+  const MotionConstraints c = rule_constraints(world.situation, false, world, context.params.rules);
+  Vec2 p = spot;
+  if (c.max_x) p.x() = std::min(p.x(), *c.max_x - fp.kickoff_depth);
+  if (c.min_x) p.x() = std::max(p.x(), *c.min_x + fp.kickoff_depth);
+  if (world.situation == GameSituation::kRunning || !world.ball.visible) return p;
+  const Vec2 off = p - world.ball.position;
+  if (off.norm() >= fp.wall_distance) return p;
+  // Out along the line from the ball (towards our goal when the spot is on the ball).
+  const Vec2 goal = world.field.goal_center(-1) - world.ball.position;
+  const Vec2 dir = off.norm() > 1e-6 ? Vec2(off.normalized())
+                   : goal.norm() > 1e-6 ? Vec2(goal.normalized())
+                                        : Vec2(-1.0, 0.0);
+  return world.ball.position + fp.wall_distance * dir;
 }
 
 }  // namespace
@@ -132,7 +172,7 @@ Vec2 supporter_spot(const FieldGeometry& field, const Vec2& ball, int index, boo
 }
 
 Vec2 outside_corridor(const StrategyContext& context, const Segment& corridor, double clearance,
-                      const Vec2& wanted, const Vec2& robot) {
+                      const Vec2& wanted, const Vec2& robot, bool keeper) {
   const double radius = clearance + kCorridorExitExtra;
   const bool robot_inside = corridor.distance_to(robot) < clearance;
   if (!robot_inside && corridor.distance_to(wanted) >= clearance) return wanted;
@@ -142,7 +182,7 @@ Vec2 outside_corridor(const StrategyContext& context, const Segment& corridor, d
   Vec2 best = wanted;
   double best_cost = std::numeric_limits<double>::infinity();
   const auto consider = [&](const Vec2& c) {
-    if (!standable(context, c)) return;
+    if (!standable(context, c, keeper)) return;
     double cost;
     if (robot_inside) {
       cost = (c - robot).norm() + kCorridorRoleWeight * (c - wanted).norm();
@@ -188,7 +228,7 @@ void add_formation_roles(RoleTable& table, const StrategyContext& context, const
   }
   for (int i = 0; i < supporters; ++i) {
     table.add(kSupporterRoleKey + static_cast<std::uint32_t>(i), tier + 1,
-              supporter_spot(field, ball, i, shape.attacking, fp));
+              legal_supporter_spot(context, supporter_spot(field, ball, i, shape.attacking, fp)));
   }
 }
 
@@ -200,12 +240,14 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
     if (context.is_keeper(robot) || plan.find(robot.id) != nullptr) continue;
     MotionConstraints c = context.rules_for(robot);
     if (keep_off) c.keep_off = keep_off;
+    // Not in play, the ball is nobody's to touch but the kicker's or the placer's (a push by a
+    // robot on its way is a touch: the kicker's next one is a double touch, rules 8.2).
+    if (context.world.situation != GameSituation::kRunning) c.avoid_ball = true;
     if (context.memory.banned(robot.id)) {
       // The kicker of our set piece must not touch the ball again (rules 8.2).
       c.ball_distance = std::max(c.ball_distance.value_or(0.0),
                                  context.params.strategies.attack.banned_ball_distance);
     }
-    const PlayContext pc = context.play_context(robot, c);
     const int role = table.role_of(static_cast<int>(i));
     Vec2 target = role >= 0 ? table.target(role) : robot.position;
     if (keep_off && context.world.situation == GameSituation::kTheirPlacement) {
@@ -215,6 +257,25 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
                                context.params.navigation.obstacles.rule_margin;
       target = outside_corridor(context, keep_off->segment, clearance, target, robot.position);
     }
+    if (c.ball_distance && context.world.ball.visible) {
+      // Inside the ball's circle (the ball was put down next to the robot, or rolls on in
+      // STOP), the navigation would take the straight way to a spot beyond the ball, through
+      // it: the nearest way out first. Measured along the ball's path to where it comes to
+      // rest, so that a robot standing in its way steps aside before it arrives.
+      const Vec2 rest = context.ball.at(context.ball.stop_time()).position;
+      const double clearance = *c.ball_distance + context.params.robot.radius +
+                               context.params.navigation.obstacles.rule_margin;
+      target = outside_corridor(context, Segment{context.world.ball.position, rest}, clearance,
+                                target, robot.position);
+    }
+    if (const std::optional<Vec2> exit = goal_exit(context, robot.position)) {
+      // Straight out across the defense area in front of the goal: kept off it, the robot
+      // would find no way out (it must cross it; in STOP it is too close to it already).
+      target = *exit;
+      c.avoid_opponent_defense_area = false;
+      c.opponent_defense_area_distance = 0.0;
+    }
+    const PlayContext pc = context.play_context(robot, c);
     context.skills.begin(robot.id, "MovePos");
     plan.add(robot.id, "MovePos", move_facing_ball(pc, target));
   }
