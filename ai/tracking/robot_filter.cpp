@@ -75,13 +75,28 @@ void RobotFilter::reset(const RobotFilterParams& params, double t, const Eigen::
   heading_covariance_(0, 0) = params.orientation_noise * params.orientation_noise;
   heading_covariance_(1, 1) =
       params.initial_angular_velocity_std * params.initial_angular_velocity_std;
+  current_ = extrapolated(0.0);
+}
+
+void RobotFilter::switch_probabilities(const RobotFilterParams& params, double dt,
+                                       double& to_manoeuvre, double& to_steady) {
+  if (dt != switch_dt_ || params.manoeuvre_rate != switch_manoeuvre_rate_ ||
+      params.manoeuvre_end_rate != switch_end_rate_) {
+    // Mode switches as Poisson events with the given rates.
+    to_manoeuvre_ = 1.0 - std::exp(-params.manoeuvre_rate * dt);
+    to_steady_ = 1.0 - std::exp(-params.manoeuvre_end_rate * dt);
+    switch_dt_ = dt;
+    switch_manoeuvre_rate_ = params.manoeuvre_rate;
+    switch_end_rate_ = params.manoeuvre_end_rate;
+  }
+  to_manoeuvre = to_manoeuvre_;
+  to_steady = to_steady_;
 }
 
 void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
                                   const std::optional<Eigen::Vector2d>& known_acceleration) {
-  // Mode switches as Poisson events with the given rates.
-  const double to_manoeuvre = 1.0 - std::exp(-params.manoeuvre_rate * dt);
-  const double to_steady = 1.0 - std::exp(-params.manoeuvre_end_rate * dt);
+  double to_manoeuvre = 0.0, to_steady = 0.0;
+  switch_probabilities(params, dt, to_manoeuvre, to_steady);
   const double switch_probability[2] = {to_manoeuvre, to_steady};  // from mode i to the other
   double predicted[2];
   double mixing[2][2];  // mixing[i][j]: probability that mode j now came from mode i
@@ -192,6 +207,7 @@ void RobotFilter::update(const RobotFilterParams& params, double t, const Eigen:
   heading_.x() = normalize_angle(heading_.x());
   heading_covariance_ -= gain_a * heading_covariance_.row(0);
   heading_covariance_ = 0.5 * (heading_covariance_ + heading_covariance_.transpose()).eval();
+  current_ = extrapolated(0.0);
 }
 
 Eigen::Matrix<double, 3, 2> RobotFilter::combined_state() const {
@@ -199,7 +215,10 @@ Eigen::Matrix<double, 3, 2> RobotFilter::combined_state() const {
 }
 
 RobotEstimate RobotFilter::estimate_at(double t) const {
-  const double dt = t > time_ ? t - time_ : 0.0;
+  return t > time_ ? extrapolated(t - time_) : current_;
+}
+
+RobotEstimate RobotFilter::extrapolated(double dt) const {
   const Eigen::Matrix<double, 3, 2> state = combined_state();
   RobotEstimate e;
   const Eigen::Vector2d p = state.row(0).transpose();

@@ -38,6 +38,9 @@ class RobotFilter {
   /// The state extrapolated to `t` [s] under the filter's model (constant acceleration and
   /// angular velocity), without changing the filter.
   RobotEstimate estimate_at(double t) const;
+  /// estimate_at(time()), kept since the last reset or update: the tracker asks for it several
+  /// times per detection and tick.
+  const RobotEstimate& current() const { return current_; }
   /// [s] time of the last detection.
   double time() const { return time_; }
   /// Probability [0-1] that the robot is manoeuvring (changing its acceleration) now.
@@ -57,11 +60,24 @@ class RobotFilter {
                        const std::optional<Eigen::Vector2d>& known_acceleration);
   void predict_heading(const RobotFilterParams& params, double dt);
   Eigen::Matrix<double, 3, 2> combined_state() const;
+  /// The state extrapolated by `dt` >= 0 [s] (estimate_at's arithmetic).
+  RobotEstimate extrapolated(double dt) const;
+  /// The mode switch probabilities over `dt` [s]: from steady to manoeuvre, and back.
+  void switch_probabilities(const RobotFilterParams& params, double dt, double& to_manoeuvre,
+                            double& to_steady);
 
   std::array<Mode, 2> modes_{};
   Eigen::Vector2d heading_ = Eigen::Vector2d::Zero();  // heading [rad], angular velocity [rad/s]
   Eigen::Matrix2d heading_covariance_ = Eigen::Matrix2d::Zero();
   double time_ = 0.0;
+  RobotEstimate current_;
+  // The last switch_probabilities: detections come at a few fixed intervals, and the
+  // exponentials of one interval are the same every time.
+  double switch_dt_ = -1.0;
+  double switch_manoeuvre_rate_ = 0.0;
+  double switch_end_rate_ = 0.0;
+  double to_manoeuvre_ = 0.0;
+  double to_steady_ = 0.0;
 };
 
 }  // namespace susano::ai

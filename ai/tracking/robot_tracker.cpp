@@ -23,7 +23,7 @@ void RobotTracker::reset() {
 
 RobotEstimate RobotTracker::extrapolate(const RobotFilterParams& params, const Track& track,
                                         double t) const {
-  RobotEstimate e = track.filter.estimate_at(track.filter.time());
+  RobotEstimate e = track.filter.current();
   const double dt = std::clamp(t - track.filter.time(), 0.0, params.max_extrapolation);
   const Eigen::Vector2d a = clamp_acceleration(e.velocity, e.acceleration, params.limits);
   e.position += e.velocity * dt + 0.5 * dt * dt * a;
@@ -36,7 +36,7 @@ RobotEstimate RobotTracker::extrapolate(const RobotFilterParams& params, const T
 std::optional<RobotEstimate> RobotTracker::predict_commanded(
     const RobotFilterParams& params, const Track& track, double t, std::uint32_t id,
     const CommandHistory& commands, const CommandPredictionParams& command_params) const {
-  RobotEstimate e = track.filter.estimate_at(track.filter.time());
+  RobotEstimate e = track.filter.current();
   double s = track.filter.time();
   const double end = std::min(t, s + params.max_extrapolation);
   if (!commands.active(id, s + kTimeTolerance - command_params.latency, command_params.timeout)) {
@@ -108,7 +108,7 @@ void RobotTracker::observe_team(
       if (commands != nullptr && command_params.enabled && t > start) {
         if (const std::optional<VelocityCommand> command = commands->active(
                 id, start + kTimeTolerance - command_params.latency, command_params.timeout)) {
-          const RobotEstimate e = track.filter.estimate_at(start);
+          const RobotEstimate& e = track.filter.current();
           const Eigen::Vector2d target =
               command->local ? rotate(command->velocity, e.orientation) : command->velocity;
           known = onboard_acceleration(e.velocity, target, params.limits, t - start);
@@ -135,7 +135,7 @@ void RobotTracker::finish_tick(const RobotFilterParams& params, double latest) {
     if (!track.active) continue;
     if (track.updated) {
       const double t = track.filter.time();
-      track.acceleration.add(t, track.filter.estimate_at(t).velocity);
+      track.acceleration.add(t, track.filter.current().velocity);
       track.updated = false;
     }
     if (latest - track.filter.time() > params.timeout) track.active = false;
