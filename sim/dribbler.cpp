@@ -60,8 +60,8 @@ void apply_dribblers(std::span<Robot> robots, Ball& ball, const DribblerParams& 
   const Vec2 ball_velocity = ball.velocity();
   for (Robot& robot : robots) {
     if (!robot.present() || !robot.dribbler_on() || !robot.ball_relation().in_dribbler) continue;
-    const double theta = robot.orientation();
-    const double c = std::cos(theta), s = std::sin(theta);
+    const Robot::HeadingTrig& trig = robot.heading_trig();
+    const double c = trig.cos, s = trig.sin;
     const Vec2 forward(c, s), left(-s, c);
     // The hold point, at the centre of the front, and its velocity on the turning robot.
     const Vec2 arm = (robot.specs().center_to_dribbler + rb) * forward;

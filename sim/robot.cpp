@@ -1,6 +1,7 @@
 #include "sim/robot.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <type_traits>
@@ -70,8 +71,8 @@ void Robot::kicked(double now, double recharge_time) {
 
 void Robot::apply_drive(double now, double dt) {
   if (!present_) return;
-  const double theta = orientation();
-  const double c = std::cos(theta), s = std::sin(theta);
+  const HeadingTrig& trig = heading_trig();
+  const double c = trig.cos, s = trig.sin;
   Vec2 target = Vec2::Zero();
   double target_omega = 0.0;
   if (now - last_command_time_ <= drive_.command_timeout) {
@@ -157,8 +158,18 @@ double Robot::angular_velocity() const {
   return body_->GetAngularVelocity();
 }
 Vec2 Robot::heading() const {
+  const HeadingTrig& trig = heading_trig();
+  return {trig.cos, trig.sin};
+}
+const Robot::HeadingTrig& Robot::heading_trig() const {
   const double theta = orientation();
-  return {std::cos(theta), std::sin(theta)};
+  const auto bits = std::bit_cast<std::uint64_t>(theta);
+  if (!heading_known_ || bits != heading_bits_) {
+    heading_trig_ = {std::cos(theta), std::sin(theta)};
+    heading_bits_ = bits;
+    heading_known_ = true;
+  }
+  return heading_trig_;
 }
 
 }  // namespace susano::sim

@@ -78,6 +78,14 @@ class Robot {
   Vec2 velocity() const;
   double angular_velocity() const;
   Vec2 heading() const;
+  /// cos and sin of orientation(), worked out once per orientation: a step asks for them
+  /// several times (the drive, the ball relation, the dribbler) while the body stands still
+  /// between Box2D steps.
+  struct HeadingTrig {
+    double cos = 1.0;
+    double sin = 0.0;
+  };
+  const HeadingTrig& heading_trig() const;
 
  private:
   /// The realistic controller: the acceleration `acc` [m/s^2] and `alpha` [rad/s^2] with which
@@ -114,6 +122,12 @@ class Robot {
   Vec2 setpoint_acceleration_ = Vec2::Zero();  // [m/s^2] of the last step
   double setpoint_omega_ = 0.0;                // [rad/s]
   double setpoint_alpha_ = 0.0;                // [rad/s^2] of the last step
+
+  // heading_trig() of the orientation with the bits heading_bits_ (compared bit for bit: -0
+  // and +0 have sines of either sign), when heading_known_.
+  mutable bool heading_known_ = false;
+  mutable std::uint64_t heading_bits_ = 0;
+  mutable HeadingTrig heading_trig_;
 };
 
 }  // namespace susano::sim

@@ -188,8 +188,8 @@ void Simulator::update_ball_relations() {
     }
     const RobotSpecs& specs = robot.specs();
     const bool was_in_dribbler = rel.in_dribbler;
-    const double theta = robot.orientation();
-    const double c = std::cos(theta), s = std::sin(theta);
+    const Robot::HeadingTrig& trig = robot.heading_trig();
+    const double c = trig.cos, s = trig.sin;
     const Vec2 d = ball - robot.position();
     rel.local = {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
     robot.update_ball_hull(rel.local.norm(), kHullAttachDistance, kHullDetachDistance);
