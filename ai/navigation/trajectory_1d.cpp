@@ -144,9 +144,11 @@ void Trajectory1D::sample(const double* times, int n, double* out, int stride) c
     for (int i = 0; i < count_; ++i) {
       const Phase& p = phases_[static_cast<std::size_t>(i)];
       const double end = i + 1 < count_ ? phases_[static_cast<std::size_t>(i) + 1].t0 : duration_;
+      // position()'s arithmetic, with 0.5 a (its first product) once per phase.
+      const double half_acc = 0.5 * p.acc;
       for (; k < n && times[k] < end; ++k) {
         const double dt = times[k] - p.t0;
-        at(k) = p.s0 + p.v0 * dt + 0.5 * p.acc * dt * dt;
+        at(k) = p.s0 + p.v0 * dt + half_acc * dt * dt;
       }
     }
   }
