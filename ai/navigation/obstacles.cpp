@@ -233,27 +233,33 @@ void ObstacleSet::add(const Obstacle& o) {
   items_[size_] = o;
   auto& reach = reach_[size_];
   const int n = chunks();
+  if (!is_circle(o)) {
+    std::fill_n(reach.begin(), n, o.reach);
+    finish_add();
+    return;
+  }
+  // A stretch starts at the sample that ended the one before: its centre is known by then.
+  Vec2 previous_end = circle_centre(o, 0, grid_);
   for (int c = 0; c < n; ++c) {
-    if (!is_circle(o)) {
-      reach[static_cast<std::size_t>(c)] = o.reach;
-      continue;
-    }
     // The centres over the stretch and the sample before it (segments reach back to it).
     const int first = std::max(0, c * kChunkSamples - 1);
     const int last = std::min(grid_.count - 1, (c + 1) * kChunkSamples - 1);
-    AxisRectangle box{circle_centre(o, first, grid_), circle_centre(o, first, grid_)};
+    const Vec2 start = previous_end;  // circle_centre(o, first, grid_)
+    AxisRectangle box{start, start};
     if (o.shape == ObstacleShape::kMovingCircle) {
       // The centre moves along a line, each coordinate monotonically in time (and so in
       // rounded arithmetic): its extremes are the stretch's ends.
       const Vec2 p = circle_centre(o, last, grid_);
       box.min = box.min.cwiseMin(p);
       box.max = box.max.cwiseMax(p);
+      previous_end = p;
     } else {
       for (int k = first + 1; k <= last; ++k) {
         const Vec2 p = circle_centre(o, k, grid_);
         box.min = box.min.cwiseMin(p);
         box.max = box.max.cwiseMax(p);
       }
+      previous_end = circle_centre(o, last, grid_);
     }
     reach[static_cast<std::size_t>(c)] = box.grown(circle_radius(o, last, grid_));
   }
