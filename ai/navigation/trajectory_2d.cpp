@@ -46,9 +46,14 @@ class SplitAxis {
     }
   }
 
-  /// The time [s] under `limits` (already scaled to the share) and `emergency` [m/s^2].
+  /// The time [s] under `limits` (already scaled to the share) and `emergency` [m/s^2]. With
+  /// kFiniteLimits the limits are known to be finite (a share of usable ones), so that only
+  /// their signs need a test.
+  template <bool kFiniteLimits = false>
   double time(const BangBangLimits& limits, double emergency) const {
-    const bool ok = usable(limits);
+    const bool ok = kFiniteLimits ? limits.acc_speedup > 0.0 && limits.acc_brake > 0.0 &&
+                                        limits.max_speed > 0.0
+                                  : usable(limits);
     if (ok) {
       const double a = emergency_deceleration(distance_, speed_, limits.acc_brake, emergency);
       if (a > 0.0) return speed_ / a;
@@ -132,9 +137,18 @@ Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
       tx = axis_x.time(scaled(limits, c), emergency_brake * c);
       ty = axis_y.time(scaled(limits, s), emergency_brake * s);
     };
+    // A share in [0, 1] of usable limits is finite: only the signs of its limits need a test.
+    const auto times_of_shares = [&](double c, double& tx, double& ty) {
+      const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+      tx = axis_x.time<true>(scaled(limits, c), emergency_brake * c);
+      ty = axis_y.time<true>(scaled(limits, s), emergency_brake * s);
+    };
     // Strictly inside (0, 1): an end gives one axis nothing.
+    const double first = first_share(sx, sy);
     const ShareSplit best =
-        best_share_split(first_share(sx, sy), kMaxSplitIterations, kSplitTolerance, times);
+        usable(limits)
+            ? best_share_split(first, kMaxSplitIterations, kSplitTolerance, times_of_shares)
+            : best_share_split(first, kMaxSplitIterations, kSplitTolerance, times);
     cx = std::clamp(best.share, 0.0, 1.0);
     cy = std::sqrt(std::max(0.0, 1.0 - cx * cx));
   }
