@@ -57,8 +57,9 @@ double bang_bang_time_2d(const Vec2& from, const Vec2& to, const Vec2& initial_v
   const ShareSplit best =
       best_share_split(c, kMaxSplitIterations, kSplitTolerance, [&](double share, double& tx,
                                                                     double& ty) {
-        tx = axis_x.time(scaled(full, share));
-        ty = axis_y.time(scaled(full, std::sqrt(std::max(0.0, 1.0 - share * share))));
+        // Shares in [0, 1] of the usable limits (tested above): finite.
+        tx = axis_x.time<true>(scaled(full, share));
+        ty = axis_y.time<true>(scaled(full, std::sqrt(std::max(0.0, 1.0 - share * share))));
       });
   return best.time;
 }

@@ -78,9 +78,14 @@ class BangBangAxis {
       v_ = -v_;
     }
   }
+  /// With kFiniteLimits the limits are known to be finite (a share of usable ones), so that
+  /// only their signs need a test.
+  template <bool kFiniteLimits = false>
   double time(const BangBangLimits& l) const {
     if (s_ == 0.0 && v_ == 0.0) return 0.0;
-    if (!usable(l)) return std::numeric_limits<double>::infinity();
+    const bool ok = kFiniteLimits ? l.acc_speedup > 0.0 && l.acc_brake > 0.0 && l.max_speed > 0.0
+                                  : usable(l);
+    if (!ok) return std::numeric_limits<double>::infinity();
     if (v_ < 0.0) {
       // Moving away: brake to rest first, which adds the braking distance to the way back.
       const double t_brake = -v_ / l.acc_brake;
