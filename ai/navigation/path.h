@@ -2,6 +2,7 @@
 // a switch time on, to the target (TIGERs' and Thunderbots' detour by sub-destinations).
 #pragma once
 
+#include <algorithm>
 #include <limits>
 
 #include "ai/navigation/trajectory_2d.h"
@@ -57,19 +58,15 @@ class Path {
   /// Positions [m] at `times` [s] (non-decreasing, `n` of them) into `out`: position() for
   /// each, walking the phases once. `scratch` holds at least `n` times.
   void sample(const double* times, int n, Vec2* out, double* scratch) const {
-    // Eigen's Vector2d stores x then y: stride 2 over the doubles of `out`.
-    double* xy = out->data();
     int split = n;
     if (detour_) {
       split = 0;
       while (split < n && times[split] < switch_time_) ++split;
     }
-    first_.x().sample(times, split, xy, 2);
-    first_.y().sample(times, split, xy + 1, 2);
+    sample_trajectory(first_, times, split, out);
     if (split < n) {
       for (int k = split; k < n; ++k) scratch[k - split] = times[k] - switch_time_;
-      second_.x().sample(scratch, n - split, xy + 2 * split, 2);
-      second_.y().sample(scratch, n - split, xy + 2 * split + 1, 2);
+      sample_trajectory(second_, scratch, n - split, out + split);
     }
   }
   const Trajectory2D& first() const { return first_; }
@@ -77,6 +74,19 @@ class Path {
 
  private:
   static constexpr double kNever = std::numeric_limits<double>::infinity();
+
+  /// Trajectory2D's positions at `times` into `out`: each axis while it moves, then the rest,
+  /// where both axes are at their end (most of a path check's horizon), a point at a time.
+  static void sample_trajectory(const Trajectory2D& t, const double* times, int n, Vec2* out) {
+    // Eigen's Vector2d stores x then y: stride 2 over the doubles of `out`.
+    double* xy = out->data();
+    const int x_moves = t.x().sample_motion(times, n, xy, 2);
+    const int y_moves = t.y().sample_motion(times, n, xy + 1, 2);
+    for (int k = x_moves; k < y_moves; ++k) out[k].x() = t.x().final_position();
+    for (int k = y_moves; k < x_moves; ++k) out[k].y() = t.y().final_position();
+    const Vec2 rest(t.x().final_position(), t.y().final_position());
+    for (int k = std::max(x_moves, y_moves); k < n; ++k) out[k] = rest;
+  }
 
   Trajectory2D first_;
   Trajectory2D second_;

@@ -134,6 +134,12 @@ double Trajectory1D::position(double t) const {
 }
 
 void Trajectory1D::sample(const double* times, int n, double* out, int stride) const {
+  for (int k = sample_motion(times, n, out, stride); k < n; ++k) {
+    out[static_cast<std::ptrdiff_t>(k) * stride] = final_position_;
+  }
+}
+
+int Trajectory1D::sample_motion(const double* times, int n, double* out, int stride) const {
   // As position() for each time, phase by phase: the times are sorted, so each phase takes the
   // run of them that falls before the next phase starts.
   const auto at = [&](int k) -> double& { return out[static_cast<std::ptrdiff_t>(k) * stride]; };
@@ -152,7 +158,7 @@ void Trajectory1D::sample(const double* times, int n, double* out, int stride) c
       }
     }
   }
-  for (; k < n; ++k) at(k) = final_position_;
+  return k;
 }
 
 double Trajectory1D::velocity(double t) const {

@@ -54,6 +54,10 @@ class Trajectory1D {
   /// Positions [m] at `times` [s] (non-decreasing) into `out[k * stride]`: position() for each,
   /// walking the phases once.
   void sample(const double* times, int n, double* out, int stride) const;
+  /// The same up to the first time at which the trajectory rests at final_position(): returns
+  /// its index (n when none), and leaves `out` from there on as it is (for a caller that fills
+  /// the rest of both axes at once).
+  int sample_motion(const double* times, int n, double* out, int stride) const;
 
  private:
   struct Phase {
