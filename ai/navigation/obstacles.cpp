@@ -207,7 +207,7 @@ int ObstacleSet::chunks() const {
   return std::min(kMaxChunks, (grid_.count + kChunkSamples - 1) / kChunkSamples);
 }
 
-int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out) {
+int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out, int rests_from) {
   constexpr int kChunk = ObstacleSet::kChunkSamples;
   const int count = static_cast<int>(samples.size());
   const int chunks = std::min(static_cast<int>(out.size()), (count + kChunk - 1) / kChunk);
@@ -216,7 +216,9 @@ int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out) {
     const int last = std::min(count - 1, (c + 1) * kChunk - 1);
     AxisRectangle box{samples[static_cast<std::size_t>(first)],
                       samples[static_cast<std::size_t>(first)]};
-    for (int k = first + 1; k <= last; ++k) {
+    // The samples after the first resting one add nothing to the box: they equal it.
+    const int scanned = std::min(last, std::max(rests_from, first));
+    for (int k = first + 1; k <= scanned; ++k) {
       box.min = box.min.cwiseMin(samples[static_cast<std::size_t>(k)]);
       box.max = box.max.cwiseMax(samples[static_cast<std::size_t>(k)]);
     }
@@ -312,7 +314,7 @@ void ObstacleSet::add_from(const ObstacleSet& other, int i) {
 }
 
 CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& obstacles,
-                               const CollisionCheckParams& params) {
+                               const CollisionCheckParams& params, int rests_from) {
   CollisionCheck result;
   const CollisionGrid& grid = obstacles.grid();
   const int count = std::min(static_cast<int>(path.size()), grid.count);
@@ -322,7 +324,8 @@ CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& ob
   // it can be compared with the obstacles' reach as it is.
   std::array<AxisRectangle, ObstacleSet::kMaxChunks> boxes;
   const int chunks =
-      std::min(obstacles.chunks(), chunk_boxes(path.first(static_cast<std::size_t>(count)), boxes));
+      std::min(obstacles.chunks(),
+               chunk_boxes(path.first(static_cast<std::size_t>(count)), boxes, rests_from));
   const double m = params.extra_margin;
   for (int c = 0; c < chunks; ++c) boxes[static_cast<std::size_t>(c)] = boxes[c].grown(m);
   // The whole path's box: an obstacle whose reach misses it meets no stretch (a speed-up only).

@@ -201,16 +201,22 @@ class ObstacleSet {
   int dropped_ = 0;
 };
 
+/// Where a sampled path is known to rest: the samples from this index on are all the same.
+inline constexpr int kRestUnknown = std::numeric_limits<int>::max();
+
 /// The boxes around `samples` (one per grid time) for each stretch of kChunkSamples samples and
 /// the sample before it, into `out` (at least ObstacleSet::kMaxChunks long); returns how many.
-int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out);
+/// The samples from `rests_from` on are all the same, which saves going over them.
+int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out,
+                int rests_from = kRestUnknown);
 
 /// The first time a path, sampled at the grid's times (`path[k]` at t_k of obstacles.grid(); as
 /// many samples as the grid), comes closer than clearance + extra_margin to an obstacle,
 /// checking circles continuously between samples (relative motion taken as straight) and shapes
 /// at the samples. An obstacle that contains the start may be left: it counts only when the path
 /// goes deeper than at the start, or is still inside after the escape time.
+/// `rests_from`: as chunk_boxes.
 CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& obstacles,
-                               const CollisionCheckParams& params);
+                               const CollisionCheckParams& params, int rests_from = kRestUnknown);
 
 }  // namespace susano::ai

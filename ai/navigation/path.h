@@ -56,18 +56,18 @@ class Path {
     return detour_ && t >= switch_time_ ? second_.velocity(t - switch_time_) : first_.velocity(t);
   }
   /// Positions [m] at `times` [s] (non-decreasing, `n` of them) into `out`: position() for
-  /// each, walking the phases once. `scratch` holds at least `n` times.
-  void sample(const double* times, int n, Vec2* out, double* scratch) const {
+  /// each, walking the phases once. `scratch` holds at least `n` times. Returns the index from
+  /// which on every position is the same (the path rests; n when it does not within the times).
+  int sample(const double* times, int n, Vec2* out, double* scratch) const {
     int split = n;
     if (detour_) {
       split = 0;
       while (split < n && times[split] < switch_time_) ++split;
     }
-    sample_trajectory(first_, times, split, out);
-    if (split < n) {
-      for (int k = split; k < n; ++k) scratch[k - split] = times[k] - switch_time_;
-      sample_trajectory(second_, scratch, n - split, out + split);
-    }
+    const int first_rests = sample_trajectory(first_, times, split, out);
+    if (split == n) return first_rests;
+    for (int k = split; k < n; ++k) scratch[k - split] = times[k] - switch_time_;
+    return split + sample_trajectory(second_, scratch, n - split, out + split);
   }
   const Trajectory2D& first() const { return first_; }
   const Trajectory2D& second() const { return second_; }
@@ -77,7 +77,8 @@ class Path {
 
   /// Trajectory2D's positions at `times` into `out`: each axis while it moves, then the rest,
   /// where both axes are at their end (most of a path check's horizon), a point at a time.
-  static void sample_trajectory(const Trajectory2D& t, const double* times, int n, Vec2* out) {
+  /// Returns the index where the rest starts.
+  static int sample_trajectory(const Trajectory2D& t, const double* times, int n, Vec2* out) {
     // Eigen's Vector2d stores x then y: stride 2 over the doubles of `out`.
     double* xy = out->data();
     const int x_moves = t.x().sample_motion(times, n, xy, 2);
@@ -85,7 +86,9 @@ class Path {
     for (int k = x_moves; k < y_moves; ++k) out[k].x() = t.x().final_position();
     for (int k = y_moves; k < x_moves; ++k) out[k].y() = t.y().final_position();
     const Vec2 rest(t.x().final_position(), t.y().final_position());
-    for (int k = std::max(x_moves, y_moves); k < n; ++k) out[k] = rest;
+    const int rests = std::max(x_moves, y_moves);
+    for (int k = rests; k < n; ++k) out[k] = rest;
+    return rests;
   }
 
   Trajectory2D first_;

@@ -77,12 +77,12 @@ void PathPlanner::evaluate(const Path& path, bool incumbent, Candidate& best) {
   ++evaluated_;
   const int scratch = 1 - best_;
   std::array<Vec2, kMaxSamples>& samples = samples_[scratch];
-  path.sample(times_.data(), grid_.count, samples.data(), scratch_.data());
+  const int rests_from = path.sample(times_.data(), grid_.count, samples.data(), scratch_.data());
   CollisionCheckParams check = params_.collision;
   if (!incumbent) check.extra_margin += params_.hysteresis_margin;
   const CollisionCheck collision =
       first_collision(std::span<const Vec2>(samples.data(), static_cast<std::size_t>(grid_.count)),
-                      *obstacles_, check);
+                      *obstacles_, check, rests_from);
   const double urgency = params_.urgent_collision_time - collision.time;
   if (collision.collides()) {
     cost += incumbent && urgency <= 0.0 ? params_.kept_late_collision_penalty
