@@ -241,7 +241,7 @@ void ObstacleSet::add(const Obstacle& o) {
     return;
   }
   // A stretch starts at the sample that ended the one before: its centre is known by then.
-  Vec2 previous_end = circle_centre(o, 0, grid_);
+  Vec2 previous_end = circle_centre_at(o, 0, time(0));
   for (int c = 0; c < n; ++c) {
     // The centres over the stretch and the sample before it (segments reach back to it).
     const int first = std::max(0, c * kChunkSamples - 1);
@@ -251,7 +251,7 @@ void ObstacleSet::add(const Obstacle& o) {
     if (o.shape == ObstacleShape::kMovingCircle) {
       // The centre moves along a line, each coordinate monotonically in time (and so in
       // rounded arithmetic): its extremes are the stretch's ends.
-      const Vec2 p = circle_centre(o, last, grid_);
+      const Vec2 p = circle_centre_at(o, last, time(last));
       box.min = box.min.cwiseMin(p);
       box.max = box.max.cwiseMax(p);
       previous_end = p;
@@ -263,7 +263,7 @@ void ObstacleSet::add(const Obstacle& o) {
       }
       previous_end = circle_centre(o, last, grid_);
     }
-    reach[static_cast<std::size_t>(c)] = box.grown(circle_radius(o, last, grid_));
+    reach[static_cast<std::size_t>(c)] = box.grown(circle_radius_at(o, time(last)));
   }
   finish_add();
 }

@@ -106,23 +106,32 @@ Vec2 push_out(const Obstacle& o, const Vec2& p, int k, const CollisionGrid& grid
 inline bool is_circle(const Obstacle& o) {
   return o.shape == ObstacleShape::kMovingCircle || o.shape == ObstacleShape::kSampledCircle;
 }
-/// A circle obstacle's centre [m] at grid time `k` (`o.a` for other shapes).
-inline Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
+/// A circle obstacle's centre [m] at grid time `k`, which is `t` [s] (`o.a` for other shapes).
+inline Vec2 circle_centre_at(const Obstacle& o, int k, double t) {
   switch (o.shape) {
     case ObstacleShape::kSampledCircle:
       if (o.sample_count <= 0) return o.a;
       return o.samples[std::clamp(k, 0, o.sample_count - 1)];
     case ObstacleShape::kMovingCircle:
-      return o.a + o.b * std::min(grid.time(k), o.motion_horizon);
+      return o.a + o.b * std::min(t, o.motion_horizon);
     default:
       return o.a;
   }
 }
+/// A circle obstacle's clearance [m] at `t` [s] (with its growth; `o.radius` for others).
+inline double circle_radius_at(const Obstacle& o, double t) {
+  return o.shape == ObstacleShape::kMovingCircle
+             ? o.radius + o.radius_growth * std::min(t, o.growth_horizon)
+             : o.radius;
+}
+/// A circle obstacle's centre [m] at grid time `k` (`o.a` for other shapes).
+inline Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
+  return o.shape == ObstacleShape::kMovingCircle ? circle_centre_at(o, k, grid.time(k))
+                                                 : circle_centre_at(o, k, 0.0);
+}
 /// A circle obstacle's clearance [m] at grid time `k` (with its growth; `o.radius` for others).
 inline double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid) {
-  return o.shape == ObstacleShape::kMovingCircle
-             ? o.radius + o.radius_growth * std::min(grid.time(k), o.growth_horizon)
-             : o.radius;
+  return o.shape == ObstacleShape::kMovingCircle ? circle_radius_at(o, grid.time(k)) : o.radius;
 }
 
 /// How a path is judged against obstacles.
@@ -156,14 +165,20 @@ class ObstacleSet {
   static constexpr int kChunkSamples = 8;
   static constexpr int kMaxChunks = 16;  // up to 128 grid samples
 
-  explicit ObstacleSet(const CollisionGrid& grid = {}) : grid_(grid) {}
+  explicit ObstacleSet(const CollisionGrid& grid = {}) { set_grid(grid); }
 
   /// The grid the obstacles are built on (and paths must be sampled on); clears the set.
   void set_grid(const CollisionGrid& grid) {
     grid_ = grid;
+    for (int k = 0; k < kMaxChunks * kChunkSamples; ++k) {
+      times_[static_cast<std::size_t>(k)] = grid.time(k);
+    }
     clear();
   }
   const CollisionGrid& grid() const { return grid_; }
+  /// grid().time(k) for 0 <= k < kMaxChunks * kChunkSamples, looked up (every moving circle
+  /// added asks for two a stretch).
+  double time(int k) const { return times_[static_cast<std::size_t>(k)]; }
   void clear() {
     size_ = 0;
     dropped_ = 0;
@@ -193,6 +208,7 @@ class ObstacleSet {
 
  private:
   CollisionGrid grid_;
+  std::array<double, kMaxChunks * kChunkSamples> times_{};  // [s] of the grid's samples
   std::array<Obstacle, kCapacity> items_{};
   std::array<std::array<AxisRectangle, kMaxChunks>, kCapacity> reach_{};
   std::array<AxisRectangle, kCapacity> total_reach_{};
