@@ -79,9 +79,9 @@ Vec2 Navigator::moving_velocity(const Vec2& v) const {
 }
 
 void Navigator::box_samples(Slot& slot) {
-  chunk_boxes(
-      std::span<const Vec2>(slot.samples.data(), static_cast<std::size_t>(planner_.grid().count)),
-      slot.boxes);
+  const std::span<const Vec2> samples(slot.samples.data(),
+                                      static_cast<std::size_t>(planner_.grid().count));
+  chunk_boxes(samples, slot.boxes, resting_from(samples));
 }
 
 void Navigator::keep_path(Slot& slot, const Path& path, double start) {

@@ -220,6 +220,10 @@ class ObstacleSet {
 /// Where a sampled path is known to rest: the samples from this index on are all the same.
 inline constexpr int kRestUnknown = std::numeric_limits<int>::max();
 
+/// The index from which on `samples` are all the same bit for bit (where a sampled path
+/// rests): a cheap scan back from the last one, for chunk_boxes.
+int resting_from(std::span<const Vec2> samples);
+
 /// The boxes around `samples` (one per grid time) for each stretch of kChunkSamples samples and
 /// the sample before it, into `out` (at least ObstacleSet::kMaxChunks long); returns how many.
 /// The samples from `rests_from` on are all the same, which saves going over them.
