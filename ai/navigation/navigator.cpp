@@ -81,7 +81,8 @@ Vec2 Navigator::moving_velocity(const Vec2& v) const {
 void Navigator::box_samples(Slot& slot) {
   const std::span<const Vec2> samples(slot.samples.data(),
                                       static_cast<std::size_t>(planner_.grid().count));
-  chunk_boxes(samples, slot.boxes, resting_from(samples));
+  slot.rests_from = resting_from(samples);
+  chunk_boxes(samples, slot.boxes, slot.rests_from);
 }
 
 void Navigator::keep_path(Slot& slot, const Path& path, double start) {
@@ -109,6 +110,7 @@ void Navigator::build_obstacles(std::uint32_t self, const MotionConstraints& c) 
           ObstacleSource::kOurRobot, o.id,
           std::span<const Vec2>(s.samples.data(), static_cast<std::size_t>(grid.count)), clearance);
       if (!s.planned_this_tick) mate.relevance = p.later_team_mate_relevance;
+      mate.samples_rest_from = s.rests_from;
       obstacles_.add(mate, s.boxes);
     } else {
       const Vec2 v = moving_velocity(o.velocity);

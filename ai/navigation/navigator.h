@@ -133,6 +133,7 @@ class Navigator {
     bool planned_this_tick = false;
     std::array<Vec2, PathPlanner::kMaxSamples> samples{};        // the path on this tick's grid
     std::array<AxisRectangle, ObstacleSet::kMaxChunks> boxes{};  // around them, per stretch
+    int rests_from = 0;  // the index from which on the samples are the same (resting_from)
   };
 
   const TrackedRobot* find_ours(std::uint32_t id) const;

@@ -282,7 +282,28 @@ void ObstacleSet::add(const Obstacle& o) {
   finish_add();
 }
 
+int ObstacleSet::find_static_from(const Obstacle& o) {
+  switch (o.shape) {
+    case ObstacleShape::kMovingCircle: {
+      // The centre stands from the motion horizon on, the clearance from the growth horizon.
+      const double still = std::max(o.motion_horizon, o.growth_horizon);
+      // Robots and the ball share a few horizons: the last answer is usually the one.
+      if (still == last_still_time_) return last_still_index_;
+      int k = 0;
+      while (k < grid_.count && time(k) < still) ++k;
+      last_still_time_ = still;
+      last_still_index_ = k;
+      return k;
+    }
+    case ObstacleShape::kSampledCircle:
+      return std::max(0, std::min(o.sample_count - 1, o.samples_rest_from));
+    default:
+      return 0;
+  }
+}
+
 void ObstacleSet::finish_add() {
+  static_from_[size_] = find_static_from(items_[size_]);
   const auto& reach = reach_[size_];
   AxisRectangle total = reach[0];
   // Only circles' stretches differ.
@@ -324,6 +345,7 @@ void ObstacleSet::add_from(const ObstacleSet& other, int i) {
   // The grid's stretches only (the same grid).
   std::copy_n(other.reach_[static_cast<std::size_t>(i)].begin(), chunks(), reach_[size_].begin());
   total_reach_[size_] = other.total_reach_[static_cast<std::size_t>(i)];
+  static_from_[size_] = other.static_from_[static_cast<std::size_t>(i)];
   ++size_;
 }
 
@@ -369,6 +391,13 @@ CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& ob
     // Samples after the obstacle's relevance do not count.
     int own_limit =
         std::isfinite(o.relevance) ? std::min(limit, grid.index_at(o.relevance) + 1) : limit;
+    // From where both the path and the obstacle stand still, every sample gives the same answer
+    // (for a circle, from the sample after, whose segment back is the first of zero length): the
+    // first of them tells for all. Not while escaping, whose deadline depends on the time.
+    if (!escaping) {
+      const int still = std::max(std::max(rests_from, 0), obstacles.static_from(i));
+      if (still < kRestUnknown - 2) own_limit = std::min(own_limit, still + (circle ? 2 : 1));
+    }
     for (int c = 0; c < chunks && c * kChunk < own_limit; ++c) {
       const AxisRectangle& box = boxes[static_cast<std::size_t>(c)];
       const bool near =

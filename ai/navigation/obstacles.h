@@ -68,6 +68,9 @@ struct Obstacle {
   double growth_horizon = 0.0;    // [s] kMovingCircle: the uncertainty grows this long
   const Vec2* samples = nullptr;  // kSampledCircle: one centre per grid time
   int sample_count = 0;
+  /// kSampledCircle: the samples from this index on are all the same (resting_from; the last
+  /// sample's index at most counts).
+  int samples_rest_from = std::numeric_limits<int>::max();
   /// [s] collisions later than this do not count (infinity: all count), e.g. for a team mate
   /// that plans after this robot and will keep out of its way itself.
   double relevance = std::numeric_limits<double>::infinity();
@@ -173,6 +176,7 @@ class ObstacleSet {
     for (int k = 0; k < kMaxChunks * kChunkSamples; ++k) {
       times_[static_cast<std::size_t>(k)] = grid.time(k);
     }
+    last_still_time_ = -1.0;
     clear();
   }
   const CollisionGrid& grid() const { return grid_; }
@@ -203,6 +207,8 @@ class ObstacleSet {
   const AxisRectangle& total_reach(int i) const {
     return total_reach_[static_cast<std::size_t>(i)];
   }
+  /// The grid index from which on obstacle `i` no longer changes (centre and clearance).
+  int static_from(int i) const { return static_from_[static_cast<std::size_t>(i)]; }
   /// The number of stretches of the grid.
   int chunks() const;
 
@@ -212,7 +218,12 @@ class ObstacleSet {
   std::array<Obstacle, kCapacity> items_{};
   std::array<std::array<AxisRectangle, kMaxChunks>, kCapacity> reach_{};
   std::array<AxisRectangle, kCapacity> total_reach_{};
-  void finish_add();  // total_reach_ of the obstacle just added, then counts it
+  std::array<int, kCapacity> static_from_{};
+  void finish_add();  // total_reach_ and static_from_ of the obstacle just added, then counts it
+  int find_static_from(const Obstacle& o);
+  // find_static_from's last moving circle: the time [s] it stands still from, and its index.
+  double last_still_time_ = -1.0;
+  int last_still_index_ = 0;
   std::size_t size_ = 0;
   int dropped_ = 0;
 };
