@@ -188,7 +188,9 @@ void RobotFilter::update(const RobotFilterParams& params, double t, const Eigen:
   const double best = std::max(log_likelihood[0], log_likelihood[1]);
   double total = 0.0;
   for (int j = 0; j < 2; ++j) {
-    modes_[j].probability *= std::exp(log_likelihood[j] - best);
+    // The likelier model's factor is exp(0) = 1 exactly: no call for it.
+    const double relative = log_likelihood[j] - best;
+    modes_[j].probability *= relative == 0.0 ? 1.0 : std::exp(relative);
     total += modes_[j].probability;
   }
   for (int j = 0; j < 2; ++j) {
