@@ -109,7 +109,13 @@ void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
     }
     for (int i = 0; i < 2; ++i) mixing[i][j] /= predicted[j];
   }
-  std::array<Mode, 2> mixed;
+  // Every field is written below: no zeroing first.
+  struct Mixed {
+    Eigen::Matrix<double, 3, 2> state;
+    std::array<Eigen::Matrix3d, 2> covariance;
+    double probability;
+  };
+  std::array<Mixed, 2> mixed;
   for (int j = 0; j < 2; ++j) {
     mixed[j].state = mixing[0][j] * modes_[0].state + mixing[1][j] * modes_[1].state;
     for (int axis = 0; axis < 2; ++axis) {
@@ -126,7 +132,7 @@ void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
     // The commanded acceleration replaces the steady model's estimate, known to within the
     // model's error of the onboard controller.
     const double variance = params.known_acceleration_std * params.known_acceleration_std;
-    Mode& steady = mixed[kSteady];
+    Mixed& steady = mixed[kSteady];
     steady.state.row(2) = known_acceleration->transpose();
     for (Eigen::Matrix3d& p : steady.covariance) {
       p.row(2).setZero();
@@ -135,7 +141,11 @@ void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
     }
   }
   const Eigen::Matrix3d f = transition(dt);
-  const Eigen::Matrix3d q = jerk_noise(dt);
+  if (dt != jerk_noise_dt_) {
+    jerk_noise_ = jerk_noise(dt);
+    jerk_noise_dt_ = dt;
+  }
+  const Eigen::Matrix3d& q = jerk_noise_;
   const double density[2] = {params.steady_jerk_noise, params.manoeuvre_jerk_noise};
   for (int j = 0; j < 2; ++j) {
     modes_[j].state = f * mixed[j].state;

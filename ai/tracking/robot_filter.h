@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <optional>
 
 #include <Eigen/Core>
@@ -78,6 +79,10 @@ class RobotFilter {
   double switch_end_rate_ = 0.0;
   double to_manoeuvre_ = 0.0;
   double to_steady_ = 0.0;
+  // The white-jerk noise of the last interval jerk_noise_dt_ [s] (NaN: none yet), for the same
+  // reason.
+  double jerk_noise_dt_ = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3d jerk_noise_ = Eigen::Matrix3d::Zero();
 };
 
 }  // namespace susano::ai
