@@ -53,8 +53,7 @@ void Navigator::begin_tick(const WorldState& world) {
     }
     // The grid's times on the path: position() at each, with the phases walked once.
     for (int k = 0; k < grid.count; ++k) times_[static_cast<std::size_t>(k)] = age + grid.time(k);
-    s.path.sample(times_.data(), grid.count, s.samples.data(), scratch_.data());
-    box_samples(s);
+    box_samples(s, s.path.sample(times_.data(), grid.count, s.samples.data(), scratch_.data()));
   }
   build_their_obstacles();
 }
@@ -78,11 +77,11 @@ Vec2 Navigator::moving_velocity(const Vec2& v) const {
   return v.allFinite() && v.norm() >= params_.obstacles.standing_speed ? v : Vec2(Vec2::Zero());
 }
 
-void Navigator::box_samples(Slot& slot) {
+void Navigator::box_samples(Slot& slot, int rests_from) {
   const std::span<const Vec2> samples(slot.samples.data(),
                                       static_cast<std::size_t>(planner_.grid().count));
-  slot.rests_from = resting_from(samples);
-  chunk_boxes(samples, slot.boxes, slot.rests_from);
+  slot.rests_from = rests_from;
+  chunk_boxes(samples, slot.boxes, rests_from);
 }
 
 void Navigator::keep_path(Slot& slot, const Path& path, double start) {
@@ -246,8 +245,7 @@ MotionCommand Navigator::stop(std::uint32_t id) {
   const CollisionGrid& grid = planner_.grid();
   // The grid's times on the path, the phases walked once (as position() at each).
   for (int k = 0; k < grid.count; ++k) times_[static_cast<std::size_t>(k)] = grid.time(k);
-  path.sample(times_.data(), grid.count, slot.samples.data(), scratch_.data());
-  box_samples(slot);
+  box_samples(slot, path.sample(times_.data(), grid.count, slot.samples.data(), scratch_.data()));
   slot.memory = PlannerMemory{};
 
   NavigationResult& r = slot.result;

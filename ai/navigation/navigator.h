@@ -133,7 +133,7 @@ class Navigator {
     bool planned_this_tick = false;
     std::array<Vec2, PathPlanner::kMaxSamples> samples{};        // the path on this tick's grid
     std::array<AxisRectangle, ObstacleSet::kMaxChunks> boxes{};  // around them, per stretch
-    int rests_from = 0;  // the index from which on the samples are the same (resting_from)
+    int rests_from = 0;  // the index from which on the samples are the same (Path::sample)
   };
 
   const TrackedRobot* find_ours(std::uint32_t id) const;
@@ -143,8 +143,10 @@ class Navigator {
   /// `v` [m/s], or zero for a robot predicted to stand (ObstacleParams::standing_speed).
   Vec2 moving_velocity(const Vec2& v) const;
   void keep_path(Slot& slot, const Path& path, double start);
-  /// The boxes around the slot's samples.
-  void box_samples(Slot& slot);
+  /// The boxes around the slot's samples, which rest from index `rests_from` on (Path::sample).
+  void box_samples(Slot& slot, int rests_from);
+  /// The same for samples copied from the planner's last plan (move()).
+  void box_samples(Slot& slot) { box_samples(slot, planner_.samples_rest_from()); }
 
   RobotSpecs specs_;
   NavigationParams params_;

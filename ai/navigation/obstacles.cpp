@@ -3,9 +3,7 @@
 #include "ai/navigation/obstacles.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 
 namespace susano::ai {
 
@@ -207,18 +205,6 @@ Vec2 push_out(const Obstacle& o, const Vec2& p, int k, const CollisionGrid& grid
 
 int ObstacleSet::chunks() const {
   return std::min(kMaxChunks, (grid_.count + kChunkSamples - 1) / kChunkSamples);
-}
-
-int resting_from(std::span<const Vec2> samples) {
-  int k = static_cast<int>(samples.size());
-  if (k == 0) return 0;
-  const Vec2& last = samples.back();
-  const auto same = [&last](const Vec2& p) {
-    return std::bit_cast<std::uint64_t>(p.x()) == std::bit_cast<std::uint64_t>(last.x()) &&
-           std::bit_cast<std::uint64_t>(p.y()) == std::bit_cast<std::uint64_t>(last.y());
-  };
-  while (k > 1 && same(samples[static_cast<std::size_t>(k) - 2])) --k;
-  return k - 1;
 }
 
 int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out, int rests_from) {

@@ -68,8 +68,8 @@ struct Obstacle {
   double growth_horizon = 0.0;    // [s] kMovingCircle: the uncertainty grows this long
   const Vec2* samples = nullptr;  // kSampledCircle: one centre per grid time
   int sample_count = 0;
-  /// kSampledCircle: the samples from this index on are all the same (resting_from; the last
-  /// sample's index at most counts).
+  /// kSampledCircle: the samples from this index on are all the same (Path::sample's rest; the
+  /// last sample's index at most counts).
   int samples_rest_from = std::numeric_limits<int>::max();
   /// [s] collisions later than this do not count (infinity: all count), e.g. for a team mate
   /// that plans after this robot and will keep out of its way itself.
@@ -230,10 +230,6 @@ class ObstacleSet {
 
 /// Where a sampled path is known to rest: the samples from this index on are all the same.
 inline constexpr int kRestUnknown = std::numeric_limits<int>::max();
-
-/// The index from which on `samples` are all the same bit for bit (where a sampled path
-/// rests): a cheap scan back from the last one, for chunk_boxes.
-int resting_from(std::span<const Vec2> samples);
 
 /// The boxes around `samples` (one per grid time) for each stretch of kChunkSamples samples and
 /// the sample before it, into `out` (at least ObstacleSet::kMaxChunks long); returns how many.

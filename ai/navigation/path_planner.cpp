@@ -78,6 +78,7 @@ void PathPlanner::evaluate(const Path& path, bool incumbent, Candidate& best) {
   const int scratch = 1 - best_;
   std::array<Vec2, kMaxSamples>& samples = samples_[scratch];
   const int rests_from = path.sample(times_.data(), grid_.count, samples.data(), scratch_.data());
+  rests_from_[static_cast<std::size_t>(scratch)] = rests_from;
   CollisionCheckParams check = params_.collision;
   if (!incumbent) check.extra_margin += params_.hysteresis_margin;
   const CollisionCheck collision =

@@ -125,6 +125,8 @@ class PathPlanner {
   std::span<const Vec2> samples() const {
     return {samples_[best_].data(), static_cast<std::size_t>(grid_.count)};
   }
+  /// The index from which on samples() are all the same (the path rests; Path::sample).
+  int samples_rest_from() const { return rests_from_[static_cast<std::size_t>(best_)]; }
 
  private:
   struct Candidate;
@@ -138,6 +140,7 @@ class PathPlanner {
   CollisionGrid grid_;
   // Two sample buffers: the best so far and the one being evaluated.
   std::array<std::array<Vec2, kMaxSamples>, 2> samples_{};
+  std::array<int, 2> rests_from_{};  // where each buffer's samples rest
   int best_ = 0;
   std::array<double, kMaxSamples> times_{};    // the grid's times
   std::array<double, kMaxSamples> scratch_{};  // for Path::sample
