@@ -60,6 +60,7 @@ void Navigator::begin_tick(const WorldState& world) {
 
 void Navigator::build_their_obstacles() {
   theirs_.clear();
+  theirs_block_ = -1;
   const WorldState& w = *world_;
   const ObstacleParams& p = params_.obstacles;
   // The world state is at w.time; the grid starts a command latency later.
@@ -121,17 +122,26 @@ void Navigator::build_obstacles(std::uint32_t self, const MotionConstraints& c) 
   const Vec2 ball_now = ball.position + ball.velocity * lead;
   // theirs_ holds one obstacle per opponent, in the order of w.theirs.
   const bool contest = c.contest_ball && theirs_.size() == static_cast<int>(w.theirs.size());
+  const int block = obstacles_.size();
+  const bool same_block = block == theirs_block_;
   for (int i = 0; i < theirs_.size(); ++i) {
     const TrackedRobot& o = w.theirs[static_cast<std::size_t>(i)];
+    bool& in_place = theirs_in_place_[static_cast<std::size_t>(i)];
     if (contest && (o.position - ball.position).norm() < p.contest_radius) {
       const Vec2 v = moving_velocity(o.velocity);
       obstacles_.add(make_moving_circle(ObstacleSource::kTheirRobot, o.id, o.position + v * lead, v,
                                         r + w.field.max_robot_radius, p.their_motion_horizon, 0.0,
                                         grid));
+      in_place = false;
+    } else if (same_block && in_place) {
+      obstacles_.keep_next();  // the copy the last robot's build left there
     } else {
+      const int before = obstacles_.size();
       obstacles_.add_from(theirs_, i);
+      in_place = obstacles_.size() > before;
     }
   }
+  theirs_block_ = block;
   if (c.ball_distance) {
     obstacles_.add(make_moving_circle(ObstacleSource::kBallZone, 0, ball_now, ball.velocity,
                                       *c.ball_distance + r + p.rule_margin, p.ball_motion_horizon,

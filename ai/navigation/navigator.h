@@ -154,6 +154,11 @@ class Navigator {
   std::array<Slot, kSlots> slots_;
   ObstacleSet obstacles_;
   ObstacleSet theirs_;  // the opponents, the same for every robot: built once per tick
+  // Where the opponents' block starts in obstacles_ as the last build of this tick left it (-1:
+  // none), and which of its entries are plain copies of theirs_: the next robot has as many
+  // team mates before them, so that those entries are already in place.
+  int theirs_block_ = -1;
+  std::array<bool, ObstacleSet::kCapacity> theirs_in_place_{};
   std::array<double, PathPlanner::kMaxSamples> times_{};    // [s] for sampling kept paths
   std::array<double, PathPlanner::kMaxSamples> scratch_{};  // for Path::sample
   const WorldState* world_ = nullptr;

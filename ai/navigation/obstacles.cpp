@@ -335,6 +335,14 @@ void ObstacleSet::add_from(const ObstacleSet& other, int i) {
   ++size_;
 }
 
+void ObstacleSet::keep_next() {
+  if (size_ == items_.size()) {
+    ++dropped_;
+    return;
+  }
+  ++size_;
+}
+
 CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& obstacles,
                                const CollisionCheckParams& params, int rests_from) {
   CollisionCheck result;

@@ -194,6 +194,10 @@ class ObstacleSet {
   void add(const Obstacle& o, std::span<const AxisRectangle> sample_boxes);
   /// Adds obstacle `i` of `other` (built on the same grid) with its reach, as add() made it.
   void add_from(const ObstacleSet& other, int i);
+  /// Counts in again the obstacle stored just past the end, as it was left there by an earlier
+  /// fill of the set since the last set_grid() (the caller knows it is the one it would add):
+  /// add() without copying it. When the set is full it is dropped and counted.
+  void keep_next();
   std::span<const Obstacle> obstacles() const { return {items_.data(), size_}; }
   const Obstacle& operator[](int i) const { return items_[static_cast<std::size_t>(i)]; }
   int size() const { return static_cast<int>(size_); }
