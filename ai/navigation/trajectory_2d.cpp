@@ -48,9 +48,10 @@ class SplitAxis {
 
   /// The time [s] under `limits` (already scaled to the share) and `emergency` [m/s^2]. With
   /// kFiniteLimits the limits are known to be finite (a share of usable ones), so that only
-  /// their signs need a test.
+  /// their signs need a test. Always inline: the split search calls it twice a step, and
+  /// duration_bound once per sub-destination tried.
   template <bool kFiniteLimits = false>
-  double time(const BangBangLimits& limits, double emergency) const {
+  [[gnu::always_inline]] double time(const BangBangLimits& limits, double emergency) const {
     const bool ok = kFiniteLimits ? limits.acc_speedup > 0.0 && limits.acc_brake > 0.0 &&
                                         limits.max_speed > 0.0
                                   : usable(limits);
@@ -104,8 +105,9 @@ double Trajectory2D::duration_bound(const Vec2& p0, const Vec2& v0, const Vec2& 
   } else {
     const double c = first_share(sx, sy);
     const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-    bound = std::min(SplitAxis(x0, vx, x1).time(scaled(limits, c), emergency_brake * c),
-                     SplitAxis(y0, vy, y1).time(scaled(limits, s), emergency_brake * s));
+    // The limits are usable (tested above): their shares are finite.
+    bound = std::min(SplitAxis(x0, vx, x1).time<true>(scaled(limits, c), emergency_brake * c),
+                     SplitAxis(y0, vy, y1).time<true>(scaled(limits, s), emergency_brake * s));
   }
   return std::isfinite(bound) ? std::max(0.0, bound - kBoundSlack) : 0.0;
 }
