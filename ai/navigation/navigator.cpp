@@ -53,14 +53,14 @@ void Navigator::begin_tick(const WorldState& world) {
     }
     // The grid's times on the path: position() at each, with the phases walked once.
     for (int k = 0; k < grid.count; ++k) times_[static_cast<std::size_t>(k)] = age + grid.time(k);
-    s.path.sample(times_.data(), grid.count, s.samples.data(), scratch_.data());
-    box_samples(s);
+    box_samples(s, s.path.sample(times_.data(), grid.count, s.samples.data(), scratch_.data()));
   }
   build_their_obstacles();
 }
 
 void Navigator::build_their_obstacles() {
   theirs_.clear();
+  theirs_block_ = -1;
   const WorldState& w = *world_;
   const ObstacleParams& p = params_.obstacles;
   // The world state is at w.time; the grid starts a command latency later.
@@ -78,10 +78,11 @@ Vec2 Navigator::moving_velocity(const Vec2& v) const {
   return v.allFinite() && v.norm() >= params_.obstacles.standing_speed ? v : Vec2(Vec2::Zero());
 }
 
-void Navigator::box_samples(Slot& slot) {
-  chunk_boxes(
-      std::span<const Vec2>(slot.samples.data(), static_cast<std::size_t>(planner_.grid().count)),
-      slot.boxes);
+void Navigator::box_samples(Slot& slot, int rests_from) {
+  const std::span<const Vec2> samples(slot.samples.data(),
+                                      static_cast<std::size_t>(planner_.grid().count));
+  slot.rests_from = rests_from;
+  chunk_boxes(samples, slot.boxes, rests_from);
 }
 
 void Navigator::keep_path(Slot& slot, const Path& path, double start) {
@@ -109,6 +110,7 @@ void Navigator::build_obstacles(std::uint32_t self, const MotionConstraints& c) 
           ObstacleSource::kOurRobot, o.id,
           std::span<const Vec2>(s.samples.data(), static_cast<std::size_t>(grid.count)), clearance);
       if (!s.planned_this_tick) mate.relevance = p.later_team_mate_relevance;
+      mate.samples_rest_from = s.rests_from;
       obstacles_.add(mate, s.boxes);
     } else {
       const Vec2 v = moving_velocity(o.velocity);
@@ -120,17 +122,26 @@ void Navigator::build_obstacles(std::uint32_t self, const MotionConstraints& c) 
   const Vec2 ball_now = ball.position + ball.velocity * lead;
   // theirs_ holds one obstacle per opponent, in the order of w.theirs.
   const bool contest = c.contest_ball && theirs_.size() == static_cast<int>(w.theirs.size());
+  const int block = obstacles_.size();
+  const bool same_block = block == theirs_block_;
   for (int i = 0; i < theirs_.size(); ++i) {
     const TrackedRobot& o = w.theirs[static_cast<std::size_t>(i)];
+    bool& in_place = theirs_in_place_[static_cast<std::size_t>(i)];
     if (contest && (o.position - ball.position).norm() < p.contest_radius) {
       const Vec2 v = moving_velocity(o.velocity);
       obstacles_.add(make_moving_circle(ObstacleSource::kTheirRobot, o.id, o.position + v * lead, v,
                                         r + w.field.max_robot_radius, p.their_motion_horizon, 0.0,
                                         grid));
+      in_place = false;
+    } else if (same_block && in_place) {
+      obstacles_.keep_next();  // the copy the last robot's build left there
     } else {
+      const int before = obstacles_.size();
       obstacles_.add_from(theirs_, i);
+      in_place = obstacles_.size() > before;
     }
   }
+  theirs_block_ = block;
   if (c.ball_distance) {
     obstacles_.add(make_moving_circle(ObstacleSource::kBallZone, 0, ball_now, ball.velocity,
                                       *c.ball_distance + r + p.rule_margin, p.ball_motion_horizon,
@@ -247,8 +258,7 @@ MotionCommand Navigator::stop(std::uint32_t id) {
   const CollisionGrid& grid = planner_.grid();
   // The grid's times on the path, the phases walked once (as position() at each).
   for (int k = 0; k < grid.count; ++k) times_[static_cast<std::size_t>(k)] = grid.time(k);
-  path.sample(times_.data(), grid.count, slot.samples.data(), scratch_.data());
-  box_samples(slot);
+  box_samples(slot, path.sample(times_.data(), grid.count, slot.samples.data(), scratch_.data()));
   slot.memory = PlannerMemory{};
 
   NavigationResult& r = slot.result;

@@ -137,6 +137,7 @@ class Navigator {
     bool planned_this_tick = false;
     std::array<Vec2, PathPlanner::kMaxSamples> samples{};        // the path on this tick's grid
     std::array<AxisRectangle, ObstacleSet::kMaxChunks> boxes{};  // around them, per stretch
+    int rests_from = 0;  // the index from which on the samples are the same (Path::sample)
   };
 
   const TrackedRobot* find_ours(std::uint32_t id) const;
@@ -146,8 +147,10 @@ class Navigator {
   /// `v` [m/s], or zero for a robot predicted to stand (ObstacleParams::standing_speed).
   Vec2 moving_velocity(const Vec2& v) const;
   void keep_path(Slot& slot, const Path& path, double start);
-  /// The boxes around the slot's samples.
-  void box_samples(Slot& slot);
+  /// The boxes around the slot's samples, which rest from index `rests_from` on (Path::sample).
+  void box_samples(Slot& slot, int rests_from);
+  /// The same for samples copied from the planner's last plan (move()).
+  void box_samples(Slot& slot) { box_samples(slot, planner_.samples_rest_from()); }
 
   RobotSpecs specs_;
   NavigationParams params_;
@@ -156,6 +159,11 @@ class Navigator {
   ObstacleSet obstacles_;
   ObstacleSet theirs_;  // the opponents, the same for every robot: built once per tick
   ApproachLimits approach_;
+  // Where the opponents' block starts in obstacles_ as the last build of this tick left it (-1:
+  // none), and which of its entries are plain copies of theirs_: the next robot has as many
+  // team mates before them, so that those entries are already in place.
+  int theirs_block_ = -1;
+  std::array<bool, ObstacleSet::kCapacity> theirs_in_place_{};
   std::array<double, PathPlanner::kMaxSamples> times_{};    // [s] for sampling kept paths
   std::array<double, PathPlanner::kMaxSamples> scratch_{};  // for Path::sample
   const WorldState* world_ = nullptr;

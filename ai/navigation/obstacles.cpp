@@ -207,7 +207,7 @@ int ObstacleSet::chunks() const {
   return std::min(kMaxChunks, (grid_.count + kChunkSamples - 1) / kChunkSamples);
 }
 
-int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out) {
+int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out, int rests_from) {
   constexpr int kChunk = ObstacleSet::kChunkSamples;
   const int count = static_cast<int>(samples.size());
   const int chunks = std::min(static_cast<int>(out.size()), (count + kChunk - 1) / kChunk);
@@ -216,7 +216,9 @@ int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out) {
     const int last = std::min(count - 1, (c + 1) * kChunk - 1);
     AxisRectangle box{samples[static_cast<std::size_t>(first)],
                       samples[static_cast<std::size_t>(first)]};
-    for (int k = first + 1; k <= last; ++k) {
+    // The samples after the first resting one add nothing to the box: they equal it.
+    const int scanned = std::min(last, std::max(rests_from, first));
+    for (int k = first + 1; k <= scanned; ++k) {
       box.min = box.min.cwiseMin(samples[static_cast<std::size_t>(k)]);
       box.max = box.max.cwiseMax(samples[static_cast<std::size_t>(k)]);
     }
@@ -233,34 +235,61 @@ void ObstacleSet::add(const Obstacle& o) {
   items_[size_] = o;
   auto& reach = reach_[size_];
   const int n = chunks();
+  if (!is_circle(o)) {
+    std::fill_n(reach.begin(), n, o.reach);
+    finish_add();
+    return;
+  }
+  // A stretch starts at the sample that ended the one before: its centre is known by then.
+  Vec2 previous_end = circle_centre_at(o, 0, time(0));
   for (int c = 0; c < n; ++c) {
-    if (!is_circle(o)) {
-      reach[static_cast<std::size_t>(c)] = o.reach;
-      continue;
-    }
     // The centres over the stretch and the sample before it (segments reach back to it).
     const int first = std::max(0, c * kChunkSamples - 1);
     const int last = std::min(grid_.count - 1, (c + 1) * kChunkSamples - 1);
-    AxisRectangle box{circle_centre(o, first, grid_), circle_centre(o, first, grid_)};
+    const Vec2 start = previous_end;  // circle_centre(o, first, grid_)
+    AxisRectangle box{start, start};
     if (o.shape == ObstacleShape::kMovingCircle) {
       // The centre moves along a line, each coordinate monotonically in time (and so in
       // rounded arithmetic): its extremes are the stretch's ends.
-      const Vec2 p = circle_centre(o, last, grid_);
+      const Vec2 p = circle_centre_at(o, last, time(last));
       box.min = box.min.cwiseMin(p);
       box.max = box.max.cwiseMax(p);
+      previous_end = p;
     } else {
       for (int k = first + 1; k <= last; ++k) {
         const Vec2 p = circle_centre(o, k, grid_);
         box.min = box.min.cwiseMin(p);
         box.max = box.max.cwiseMax(p);
       }
+      previous_end = circle_centre(o, last, grid_);
     }
-    reach[static_cast<std::size_t>(c)] = box.grown(circle_radius(o, last, grid_));
+    reach[static_cast<std::size_t>(c)] = box.grown(circle_radius_at(o, time(last)));
   }
   finish_add();
 }
 
+int ObstacleSet::find_static_from(const Obstacle& o) {
+  switch (o.shape) {
+    case ObstacleShape::kMovingCircle: {
+      // The centre stands from the motion horizon on, the clearance from the growth horizon.
+      const double still = std::max(o.motion_horizon, o.growth_horizon);
+      // Robots and the ball share a few horizons: the last answer is usually the one.
+      if (still == last_still_time_) return last_still_index_;
+      int k = 0;
+      while (k < grid_.count && time(k) < still) ++k;
+      last_still_time_ = still;
+      last_still_index_ = k;
+      return k;
+    }
+    case ObstacleShape::kSampledCircle:
+      return std::max(0, std::min(o.sample_count - 1, o.samples_rest_from));
+    default:
+      return 0;
+  }
+}
+
 void ObstacleSet::finish_add() {
+  static_from_[size_] = find_static_from(items_[size_]);
   const auto& reach = reach_[size_];
   AxisRectangle total = reach[0];
   // Only circles' stretches differ.
@@ -302,11 +331,20 @@ void ObstacleSet::add_from(const ObstacleSet& other, int i) {
   // The grid's stretches only (the same grid).
   std::copy_n(other.reach_[static_cast<std::size_t>(i)].begin(), chunks(), reach_[size_].begin());
   total_reach_[size_] = other.total_reach_[static_cast<std::size_t>(i)];
+  static_from_[size_] = other.static_from_[static_cast<std::size_t>(i)];
+  ++size_;
+}
+
+void ObstacleSet::keep_next() {
+  if (size_ == items_.size()) {
+    ++dropped_;
+    return;
+  }
   ++size_;
 }
 
 CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& obstacles,
-                               const CollisionCheckParams& params) {
+                               const CollisionCheckParams& params, int rests_from) {
   CollisionCheck result;
   const CollisionGrid& grid = obstacles.grid();
   const int count = std::min(static_cast<int>(path.size()), grid.count);
@@ -316,7 +354,8 @@ CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& ob
   // it can be compared with the obstacles' reach as it is.
   std::array<AxisRectangle, ObstacleSet::kMaxChunks> boxes;
   const int chunks =
-      std::min(obstacles.chunks(), chunk_boxes(path.first(static_cast<std::size_t>(count)), boxes));
+      std::min(obstacles.chunks(),
+               chunk_boxes(path.first(static_cast<std::size_t>(count)), boxes, rests_from));
   const double m = params.extra_margin;
   for (int c = 0; c < chunks; ++c) boxes[static_cast<std::size_t>(c)] = boxes[c].grown(m);
   // The whole path's box: an obstacle whose reach misses it meets no stretch (a speed-up only).
@@ -346,6 +385,13 @@ CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& ob
     // Samples after the obstacle's relevance do not count.
     int own_limit =
         std::isfinite(o.relevance) ? std::min(limit, grid.index_at(o.relevance) + 1) : limit;
+    // From where both the path and the obstacle stand still, every sample gives the same answer
+    // (for a circle, from the sample after, whose segment back is the first of zero length): the
+    // first of them tells for all. Not while escaping, whose deadline depends on the time.
+    if (!escaping) {
+      const int still = std::max(std::max(rests_from, 0), obstacles.static_from(i));
+      if (still < kRestUnknown - 2) own_limit = std::min(own_limit, still + (circle ? 2 : 1));
+    }
     for (int c = 0; c < chunks && c * kChunk < own_limit; ++c) {
       const AxisRectangle& box = boxes[static_cast<std::size_t>(c)];
       const bool near =

@@ -68,6 +68,9 @@ struct Obstacle {
   double growth_horizon = 0.0;    // [s] kMovingCircle: the uncertainty grows this long
   const Vec2* samples = nullptr;  // kSampledCircle: one centre per grid time
   int sample_count = 0;
+  /// kSampledCircle: the samples from this index on are all the same (Path::sample's rest; the
+  /// last sample's index at most counts).
+  int samples_rest_from = std::numeric_limits<int>::max();
   /// [s] collisions later than this do not count (infinity: all count), e.g. for a team mate
   /// that plans after this robot and will keep out of its way itself.
   double relevance = std::numeric_limits<double>::infinity();
@@ -106,23 +109,32 @@ Vec2 push_out(const Obstacle& o, const Vec2& p, int k, const CollisionGrid& grid
 inline bool is_circle(const Obstacle& o) {
   return o.shape == ObstacleShape::kMovingCircle || o.shape == ObstacleShape::kSampledCircle;
 }
-/// A circle obstacle's centre [m] at grid time `k` (`o.a` for other shapes).
-inline Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
+/// A circle obstacle's centre [m] at grid time `k`, which is `t` [s] (`o.a` for other shapes).
+inline Vec2 circle_centre_at(const Obstacle& o, int k, double t) {
   switch (o.shape) {
     case ObstacleShape::kSampledCircle:
       if (o.sample_count <= 0) return o.a;
       return o.samples[std::clamp(k, 0, o.sample_count - 1)];
     case ObstacleShape::kMovingCircle:
-      return o.a + o.b * std::min(grid.time(k), o.motion_horizon);
+      return o.a + o.b * std::min(t, o.motion_horizon);
     default:
       return o.a;
   }
 }
+/// A circle obstacle's clearance [m] at `t` [s] (with its growth; `o.radius` for others).
+inline double circle_radius_at(const Obstacle& o, double t) {
+  return o.shape == ObstacleShape::kMovingCircle
+             ? o.radius + o.radius_growth * std::min(t, o.growth_horizon)
+             : o.radius;
+}
+/// A circle obstacle's centre [m] at grid time `k` (`o.a` for other shapes).
+inline Vec2 circle_centre(const Obstacle& o, int k, const CollisionGrid& grid) {
+  return o.shape == ObstacleShape::kMovingCircle ? circle_centre_at(o, k, grid.time(k))
+                                                 : circle_centre_at(o, k, 0.0);
+}
 /// A circle obstacle's clearance [m] at grid time `k` (with its growth; `o.radius` for others).
 inline double circle_radius(const Obstacle& o, int k, const CollisionGrid& grid) {
-  return o.shape == ObstacleShape::kMovingCircle
-             ? o.radius + o.radius_growth * std::min(grid.time(k), o.growth_horizon)
-             : o.radius;
+  return o.shape == ObstacleShape::kMovingCircle ? circle_radius_at(o, grid.time(k)) : o.radius;
 }
 
 /// How a path is judged against obstacles.
@@ -156,14 +168,21 @@ class ObstacleSet {
   static constexpr int kChunkSamples = 8;
   static constexpr int kMaxChunks = 16;  // up to 128 grid samples
 
-  explicit ObstacleSet(const CollisionGrid& grid = {}) : grid_(grid) {}
+  explicit ObstacleSet(const CollisionGrid& grid = {}) { set_grid(grid); }
 
   /// The grid the obstacles are built on (and paths must be sampled on); clears the set.
   void set_grid(const CollisionGrid& grid) {
     grid_ = grid;
+    for (int k = 0; k < kMaxChunks * kChunkSamples; ++k) {
+      times_[static_cast<std::size_t>(k)] = grid.time(k);
+    }
+    last_still_time_ = -1.0;
     clear();
   }
   const CollisionGrid& grid() const { return grid_; }
+  /// grid().time(k) for 0 <= k < kMaxChunks * kChunkSamples, looked up (every moving circle
+  /// added asks for two a stretch).
+  double time(int k) const { return times_[static_cast<std::size_t>(k)]; }
   void clear() {
     size_ = 0;
     dropped_ = 0;
@@ -175,6 +194,10 @@ class ObstacleSet {
   void add(const Obstacle& o, std::span<const AxisRectangle> sample_boxes);
   /// Adds obstacle `i` of `other` (built on the same grid) with its reach, as add() made it.
   void add_from(const ObstacleSet& other, int i);
+  /// Counts in again the obstacle stored just past the end, as it was left there by an earlier
+  /// fill of the set since the last set_grid() (the caller knows it is the one it would add):
+  /// add() without copying it. When the set is full it is dropped and counted.
+  void keep_next();
   std::span<const Obstacle> obstacles() const { return {items_.data(), size_}; }
   const Obstacle& operator[](int i) const { return items_[static_cast<std::size_t>(i)]; }
   int size() const { return static_cast<int>(size_); }
@@ -188,29 +211,43 @@ class ObstacleSet {
   const AxisRectangle& total_reach(int i) const {
     return total_reach_[static_cast<std::size_t>(i)];
   }
+  /// The grid index from which on obstacle `i` no longer changes (centre and clearance).
+  int static_from(int i) const { return static_from_[static_cast<std::size_t>(i)]; }
   /// The number of stretches of the grid.
   int chunks() const;
 
  private:
   CollisionGrid grid_;
+  std::array<double, kMaxChunks * kChunkSamples> times_{};  // [s] of the grid's samples
   std::array<Obstacle, kCapacity> items_{};
   std::array<std::array<AxisRectangle, kMaxChunks>, kCapacity> reach_{};
   std::array<AxisRectangle, kCapacity> total_reach_{};
-  void finish_add();  // total_reach_ of the obstacle just added, then counts it
+  std::array<int, kCapacity> static_from_{};
+  void finish_add();  // total_reach_ and static_from_ of the obstacle just added, then counts it
+  int find_static_from(const Obstacle& o);
+  // find_static_from's last moving circle: the time [s] it stands still from, and its index.
+  double last_still_time_ = -1.0;
+  int last_still_index_ = 0;
   std::size_t size_ = 0;
   int dropped_ = 0;
 };
 
+/// Where a sampled path is known to rest: the samples from this index on are all the same.
+inline constexpr int kRestUnknown = std::numeric_limits<int>::max();
+
 /// The boxes around `samples` (one per grid time) for each stretch of kChunkSamples samples and
 /// the sample before it, into `out` (at least ObstacleSet::kMaxChunks long); returns how many.
-int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out);
+/// The samples from `rests_from` on are all the same, which saves going over them.
+int chunk_boxes(std::span<const Vec2> samples, std::span<AxisRectangle> out,
+                int rests_from = kRestUnknown);
 
 /// The first time a path, sampled at the grid's times (`path[k]` at t_k of obstacles.grid(); as
 /// many samples as the grid), comes closer than clearance + extra_margin to an obstacle,
 /// checking circles continuously between samples (relative motion taken as straight) and shapes
 /// at the samples. An obstacle that contains the start may be left: it counts only when the path
 /// goes deeper than at the start, or is still inside after the escape time.
+/// `rests_from`: as chunk_boxes.
 CollisionCheck first_collision(std::span<const Vec2> path, const ObstacleSet& obstacles,
-                               const CollisionCheckParams& params);
+                               const CollisionCheckParams& params, int rests_from = kRestUnknown);
 
 }  // namespace susano::ai

@@ -134,6 +134,12 @@ double Trajectory1D::position(double t) const {
 }
 
 void Trajectory1D::sample(const double* times, int n, double* out, int stride) const {
+  for (int k = sample_motion(times, n, out, stride); k < n; ++k) {
+    out[static_cast<std::ptrdiff_t>(k) * stride] = final_position_;
+  }
+}
+
+int Trajectory1D::sample_motion(const double* times, int n, double* out, int stride) const {
   // As position() for each time, phase by phase: the times are sorted, so each phase takes the
   // run of them that falls before the next phase starts.
   const auto at = [&](int k) -> double& { return out[static_cast<std::ptrdiff_t>(k) * stride]; };
@@ -144,13 +150,15 @@ void Trajectory1D::sample(const double* times, int n, double* out, int stride) c
     for (int i = 0; i < count_; ++i) {
       const Phase& p = phases_[static_cast<std::size_t>(i)];
       const double end = i + 1 < count_ ? phases_[static_cast<std::size_t>(i) + 1].t0 : duration_;
+      // position()'s arithmetic, with 0.5 a (its first product) once per phase.
+      const double half_acc = 0.5 * p.acc;
       for (; k < n && times[k] < end; ++k) {
         const double dt = times[k] - p.t0;
-        at(k) = p.s0 + p.v0 * dt + 0.5 * p.acc * dt * dt;
+        at(k) = p.s0 + p.v0 * dt + half_acc * dt * dt;
       }
     }
   }
-  for (; k < n; ++k) at(k) = final_position_;
+  return k;
 }
 
 double Trajectory1D::velocity(double t) const {

@@ -46,9 +46,15 @@ class SplitAxis {
     }
   }
 
-  /// The time [s] under `limits` (already scaled to the share) and `emergency` [m/s^2].
-  double time(const BangBangLimits& limits, double emergency) const {
-    const bool ok = usable(limits);
+  /// The time [s] under `limits` (already scaled to the share) and `emergency` [m/s^2]. With
+  /// kFiniteLimits the limits are known to be finite (a share of usable ones), so that only
+  /// their signs need a test. Always inline: the split search calls it twice a step, and
+  /// duration_bound once per sub-destination tried.
+  template <bool kFiniteLimits = false>
+  [[gnu::always_inline]] double time(const BangBangLimits& limits, double emergency) const {
+    const bool ok = kFiniteLimits ? limits.acc_speedup > 0.0 && limits.acc_brake > 0.0 &&
+                                        limits.max_speed > 0.0
+                                  : usable(limits);
     if (ok) {
       const double a = emergency_deceleration(distance_, speed_, limits.acc_brake, emergency);
       if (a > 0.0) return speed_ / a;
@@ -99,8 +105,9 @@ double Trajectory2D::duration_bound(const Vec2& p0, const Vec2& v0, const Vec2& 
   } else {
     const double c = first_share(sx, sy);
     const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-    bound = std::min(SplitAxis(x0, vx, x1).time(scaled(limits, c), emergency_brake * c),
-                     SplitAxis(y0, vy, y1).time(scaled(limits, s), emergency_brake * s));
+    // The limits are usable (tested above): their shares are finite.
+    bound = std::min(SplitAxis(x0, vx, x1).time<true>(scaled(limits, c), emergency_brake * c),
+                     SplitAxis(y0, vy, y1).time<true>(scaled(limits, s), emergency_brake * s));
   }
   return std::isfinite(bound) ? std::max(0.0, bound - kBoundSlack) : 0.0;
 }
@@ -132,9 +139,18 @@ Trajectory2D Trajectory2D::plan(const Vec2& p0, const Vec2& v0, const Vec2& p1,
       tx = axis_x.time(scaled(limits, c), emergency_brake * c);
       ty = axis_y.time(scaled(limits, s), emergency_brake * s);
     };
+    // A share in [0, 1] of usable limits is finite: only the signs of its limits need a test.
+    const auto times_of_shares = [&](double c, double& tx, double& ty) {
+      const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+      tx = axis_x.time<true>(scaled(limits, c), emergency_brake * c);
+      ty = axis_y.time<true>(scaled(limits, s), emergency_brake * s);
+    };
     // Strictly inside (0, 1): an end gives one axis nothing.
+    const double first = first_share(sx, sy);
     const ShareSplit best =
-        best_share_split(first_share(sx, sy), kMaxSplitIterations, kSplitTolerance, times);
+        usable(limits)
+            ? best_share_split(first, kMaxSplitIterations, kSplitTolerance, times_of_shares)
+            : best_share_split(first, kMaxSplitIterations, kSplitTolerance, times);
     cx = std::clamp(best.share, 0.0, 1.0);
     cy = std::sqrt(std::max(0.0, 1.0 - cx * cx));
   }

@@ -75,13 +75,28 @@ void RobotFilter::reset(const RobotFilterParams& params, double t, const Eigen::
   heading_covariance_(0, 0) = params.orientation_noise * params.orientation_noise;
   heading_covariance_(1, 1) =
       params.initial_angular_velocity_std * params.initial_angular_velocity_std;
+  current_ = extrapolated(0.0);
+}
+
+void RobotFilter::switch_probabilities(const RobotFilterParams& params, double dt,
+                                       double& to_manoeuvre, double& to_steady) {
+  if (dt != switch_dt_ || params.manoeuvre_rate != switch_manoeuvre_rate_ ||
+      params.manoeuvre_end_rate != switch_end_rate_) {
+    // Mode switches as Poisson events with the given rates.
+    to_manoeuvre_ = 1.0 - std::exp(-params.manoeuvre_rate * dt);
+    to_steady_ = 1.0 - std::exp(-params.manoeuvre_end_rate * dt);
+    switch_dt_ = dt;
+    switch_manoeuvre_rate_ = params.manoeuvre_rate;
+    switch_end_rate_ = params.manoeuvre_end_rate;
+  }
+  to_manoeuvre = to_manoeuvre_;
+  to_steady = to_steady_;
 }
 
 void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
                                   const std::optional<Eigen::Vector2d>& known_acceleration) {
-  // Mode switches as Poisson events with the given rates.
-  const double to_manoeuvre = 1.0 - std::exp(-params.manoeuvre_rate * dt);
-  const double to_steady = 1.0 - std::exp(-params.manoeuvre_end_rate * dt);
+  double to_manoeuvre = 0.0, to_steady = 0.0;
+  switch_probabilities(params, dt, to_manoeuvre, to_steady);
   const double switch_probability[2] = {to_manoeuvre, to_steady};  // from mode i to the other
   double predicted[2];
   double mixing[2][2];  // mixing[i][j]: probability that mode j now came from mode i
@@ -94,7 +109,13 @@ void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
     }
     for (int i = 0; i < 2; ++i) mixing[i][j] /= predicted[j];
   }
-  std::array<Mode, 2> mixed;
+  // Every field is written below: no zeroing first.
+  struct Mixed {
+    Eigen::Matrix<double, 3, 2> state;
+    std::array<Eigen::Matrix3d, 2> covariance;
+    double probability;
+  };
+  std::array<Mixed, 2> mixed;
   for (int j = 0; j < 2; ++j) {
     mixed[j].state = mixing[0][j] * modes_[0].state + mixing[1][j] * modes_[1].state;
     for (int axis = 0; axis < 2; ++axis) {
@@ -111,7 +132,7 @@ void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
     // The commanded acceleration replaces the steady model's estimate, known to within the
     // model's error of the onboard controller.
     const double variance = params.known_acceleration_std * params.known_acceleration_std;
-    Mode& steady = mixed[kSteady];
+    Mixed& steady = mixed[kSteady];
     steady.state.row(2) = known_acceleration->transpose();
     for (Eigen::Matrix3d& p : steady.covariance) {
       p.row(2).setZero();
@@ -120,7 +141,11 @@ void RobotFilter::mix_and_predict(const RobotFilterParams& params, double dt,
     }
   }
   const Eigen::Matrix3d f = transition(dt);
-  const Eigen::Matrix3d q = jerk_noise(dt);
+  if (dt != jerk_noise_dt_) {
+    jerk_noise_ = jerk_noise(dt);
+    jerk_noise_dt_ = dt;
+  }
+  const Eigen::Matrix3d& q = jerk_noise_;
   const double density[2] = {params.steady_jerk_noise, params.manoeuvre_jerk_noise};
   for (int j = 0; j < 2; ++j) {
     modes_[j].state = f * mixed[j].state;
@@ -173,7 +198,9 @@ void RobotFilter::update(const RobotFilterParams& params, double t, const Eigen:
   const double best = std::max(log_likelihood[0], log_likelihood[1]);
   double total = 0.0;
   for (int j = 0; j < 2; ++j) {
-    modes_[j].probability *= std::exp(log_likelihood[j] - best);
+    // The likelier model's factor is exp(0) = 1 exactly: no call for it.
+    const double relative = log_likelihood[j] - best;
+    modes_[j].probability *= relative == 0.0 ? 1.0 : std::exp(relative);
     total += modes_[j].probability;
   }
   for (int j = 0; j < 2; ++j) {
@@ -192,6 +219,7 @@ void RobotFilter::update(const RobotFilterParams& params, double t, const Eigen:
   heading_.x() = normalize_angle(heading_.x());
   heading_covariance_ -= gain_a * heading_covariance_.row(0);
   heading_covariance_ = 0.5 * (heading_covariance_ + heading_covariance_.transpose()).eval();
+  current_ = extrapolated(0.0);
 }
 
 Eigen::Matrix<double, 3, 2> RobotFilter::combined_state() const {
@@ -199,7 +227,10 @@ Eigen::Matrix<double, 3, 2> RobotFilter::combined_state() const {
 }
 
 RobotEstimate RobotFilter::estimate_at(double t) const {
-  const double dt = t > time_ ? t - time_ : 0.0;
+  return t > time_ ? extrapolated(t - time_) : current_;
+}
+
+RobotEstimate RobotFilter::extrapolated(double dt) const {
   const Eigen::Matrix<double, 3, 2> state = combined_state();
   RobotEstimate e;
   const Eigen::Vector2d p = state.row(0).transpose();
