@@ -71,10 +71,13 @@ double arrival_time(const Vec2& position, const Vec2& velocity, const Vec2& targ
                     const RobotLimits& limits) {
   const Vec2 d = target - position;
   const double distance = d.norm();
-  if (!(distance > kMinDistance)) return bang_bang_time(0.0, velocity.norm(), limits);
+  // The limits converted once for both axes (the roles' cost matrix calls this every tick for
+  // every robot and role).
+  const BangBangLimits l = bang_bang_limits(limits);
+  if (!(distance > kMinDistance)) return BangBangAxis(0.0, velocity.norm()).time(l);
   const Vec2 u = d / distance;
-  const double along = bang_bang_time(distance, velocity.dot(u), limits);
-  const double across = bang_bang_time(0.0, cross(u, velocity), limits);
+  const double along = BangBangAxis(distance, velocity.dot(u)).time(l);
+  const double across = BangBangAxis(0.0, cross(u, velocity)).time(l);
   return std::max(along, across);
 }
 

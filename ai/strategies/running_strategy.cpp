@@ -1,5 +1,7 @@
 #include "ai/strategies/running_strategy.h"
 
+#include <algorithm>
+#include <array>
 #include <limits>
 
 #include "ai/roles/time_cost.h"
@@ -29,24 +31,39 @@ bool ball_playable(const StrategyContext& context) {
 constexpr double kMeetStep = 0.1;
 constexpr int kMeetSteps = 30;
 
+/// The moving ball's predicted places for the ball role's cost: at k * kMeetStep for
+/// k = 1..kMeetSteps, held where it stops (the same for every robot: worked out once per tick).
+struct MeetPlaces {
+  std::array<Vec2, kMeetSteps> at{};
+  double stop = 0.0;  // [s] when the ball comes to rest
+};
+
+MeetPlaces meet_places(const StrategyContext& context) {
+  MeetPlaces m;
+  m.stop = context.ball.stop_time();
+  for (int k = 1; k <= kMeetSteps; ++k) {
+    m.at[static_cast<std::size_t>(k - 1)] = context.ball.at(std::min(k * kMeetStep, m.stop)).position;
+  }
+  return m;
+}
+
 /// [s] how soon `robot` gets the ball: at rest, its time to it; moving, the first of the ball's
 /// predicted places (every kMeetStep) that the robot reaches before the ball, by the closed-form
 /// time cost (a few tens of nanoseconds each: the role is costed for every robot every tick).
-double ball_cost(const StrategyContext& context, const TrackedRobot& robot) {
+double ball_cost(const StrategyContext& context, const MeetPlaces& places,
+                 const TrackedRobot& robot) {
   const RobotLimits& limits = context.params.robot.limits;
   const Vec2& ball = context.world.ball.position;
   if (context.world.ball.velocity.norm() < kResting) {
     return time_cost(robot.position, robot.velocity, ball, limits);
   }
-  const double stop = context.ball.stop_time();
   for (int k = 1; k <= kMeetSteps; ++k) {
     const double t = k * kMeetStep;
-    const Vec2 p = context.ball.at(std::min(t, stop)).position;
+    const Vec2& p = places.at[static_cast<std::size_t>(k - 1)];
     const double robot_time = time_cost(robot.position, robot.velocity, p, limits);
-    if (robot_time <= t || t >= stop) return std::max(robot_time, t);
+    if (robot_time <= t || t >= places.stop) return std::max(robot_time, t);
   }
-  return time_cost(robot.position, robot.velocity, context.ball.at(kMeetSteps * kMeetStep).position,
-                   limits);
+  return time_cost(robot.position, robot.velocity, places.at.back(), limits);
 }
 
 }  // namespace
@@ -73,6 +90,8 @@ void RunningStrategy::plan(StrategyContext& context, TeamPlan& plan) {
   int others = field_robot_count(context);
   if (playable && others > 0) {
     ball_role = table_.add(kBallRoleKey, 0, world.ball.position);
+    const bool resting = world.ball.velocity.norm() < kResting;
+    const MeetPlaces places = resting ? MeetPlaces{} : meet_places(context);
     for (std::size_t i = 0; i < world.ours.size(); ++i) {
       const TrackedRobot& r = world.ours[i];
       const int index = static_cast<int>(i);
@@ -86,7 +105,7 @@ void RunningStrategy::plan(StrategyContext& context, TeamPlan& plan) {
           table_.exclude(ball_role, index);
         }
       } else {
-        table_.set_cost(ball_role, index, ball_cost(context, r));
+        table_.set_cost(ball_role, index, ball_cost(context, places, r));
       }
     }
     --others;
