@@ -91,9 +91,10 @@ void expect_places(const RuleReport& r, int percent = 90) {
 TEST(WholeMatch, AiAgainstIdleDivisionB) {
   const Played p = play(Division::kB, "idle", 1);
   EXPECT_EQ(p.summary.final_stage, "POST_GAME");
-  // Measured at this seed on the merged AI of issue 11's third round: no avoidable foul, STOP
-  // clean, 12 of 13 placed (the one missed: a ball by idle's keeper in its defense area; 113 of
-  // 125, 90 %, over seeds 1-10). One avoidable foul is allowed (a dribble or a fast clearance).
+  // Measured at this seed on the merged AI of issue 11's fifth round: no rules foul, STOP clean,
+  // 14 of 15 placed (the one missed: a ball inside our own goal; 110 of 127, 87 %, over seeds
+  // 1-10: balls in or behind our goal, by idle's keeper, pressed against a touch-line wall).
+  // One avoidable foul is allowed (a dribble or a fast clearance).
   constexpr int kKnownAvoidableFouls = 1;
   expect_legal(p.blue, kKnownAvoidableFouls);
   expect_places(p.blue);
@@ -107,7 +108,8 @@ TEST(WholeMatch, AiAgainstAiDivisionB) {
   // the referee books no foul for it), and balls behind a goal line beside or behind the goal
   // are not always fetched (measured 29 of 30 and 27 of 28 placed at this seed; 314 of 339, 93 %,
   // over seeds 1-6, both teams); an occasional crash or interference at their placement
-  // (measured 0 and 1 at this seed).
+  // (measured 0 and 1 at this seed in the fourth round; 0 and 1 kick point in the fifth, which
+  // placed 33 of 35 and 27 of 30; 635 of 681, 93 %, over seeds 1-12, both teams).
   constexpr int kKnownStopTooCloseTicks = 5;
   constexpr int kKnownPlacementPercent = 85;
   constexpr int kKnownRuleFouls = 1;
