@@ -41,7 +41,6 @@ constexpr double kClearPatienceFraction = 0.5;
 constexpr double kKeeperHeldTimeA = 5.0;   // [s] rules 8.4.1, Division A
 constexpr double kKeeperHeldTimeB = 10.0;  // [s] Division B
 
-/// The direction [unit] from `ball` [m] to `to` [m] (+x when they coincide).
 /// [m] the keeper's spot lies this far beyond the navigation's clearance from a ball it must
 /// keep off (beyond the planner's hysteresis margin, so that the spot is not moved again).
 constexpr double kBallZoneExtra = 0.04;
@@ -68,6 +67,7 @@ Vec2 away_from_ball(const FieldGeometry& field, const Vec2& ball, const Vec2& sp
   return p;
 }
 
+/// The direction [unit] from `ball` [m] to `to` [m] (+x when they coincide).
 Vec2 direction(const Vec2& ball, const Vec2& to) {
   const Vec2 d = to - ball;
   const double n = d.norm();
