@@ -235,6 +235,8 @@ void add_formation_roles(RoleTable& table, const StrategyContext& context, const
 void plan_formation(const StrategyContext& context, const RoleTable& table, TeamPlan& plan,
                     const std::optional<KeepOffSegment>& keep_off) {
   const auto& ours = context.world.ours;
+  // Where the ball comes to rest, the same for every robot below.
+  const Vec2 rest = context.ball.at(context.ball.stop_time()).position;
   for (std::size_t i = 0; i < ours.size(); ++i) {
     const TrackedRobot& robot = ours[i];
     if (context.is_keeper(robot) || plan.find(robot.id) != nullptr) continue;
@@ -262,7 +264,6 @@ void plan_formation(const StrategyContext& context, const RoleTable& table, Team
       // STOP), the navigation would take the straight way to a spot beyond the ball, through
       // it: the nearest way out first. Measured along the ball's path to where it comes to
       // rest, so that a robot standing in its way steps aside before it arrives.
-      const Vec2 rest = context.ball.at(context.ball.stop_time()).position;
       const double clearance = *c.ball_distance + context.params.robot.radius +
                                context.params.navigation.obstacles.rule_margin;
       target = outside_corridor(context, Segment{context.world.ball.position, rest}, clearance,
