@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <utility>
 
 #include "ai/navigation/navigation_geometry.h"
 #include "ai/plays/move_play.h"
@@ -131,6 +133,29 @@ Vec2 inside_field(const FieldGeometry& field, const Vec2& p, double margin) {
   return field.field_area().clamp_inside(p, margin);
 }
 
+namespace {
+
+/// The radii of defender_spot's march, kArcStep summed up until kArcMaxRadius is reached (the
+/// last one at or beyond it), worked out once.
+std::span<const double> arc_radii() {
+  static constexpr std::size_t kMax = static_cast<std::size_t>(kArcMaxRadius / kArcStep) + 2;
+  static const auto table = [] {
+    std::pair<std::array<double, kMax>, std::size_t> t{};
+    double r = kArcStep;
+    std::size_t n = 0;
+    while (n < kMax) {
+      t.first[n++] = r;
+      if (r >= kArcMaxRadius) break;
+      r += kArcStep;
+    }
+    t.second = n;
+    return t;
+  }();
+  return {table.first.data(), table.second};
+}
+
+}  // namespace
+
 Vec2 defender_spot(const FieldGeometry& field, const Vec2& threat, int index, int count,
                    const FormationParams& params) {
   const Vec2 goal = field.goal_center(-1);
@@ -139,10 +164,21 @@ Vec2 defender_spot(const FieldGeometry& field, const Vec2& threat, int index, in
   const double angle = std::clamp(centre + offset, -kMaxArcAngle, kMaxArcAngle);
   const Vec2 dir = unit_vector(angle);
   const Rect area = field.defense_area_with_lines(-1);
-  double r = kArcStep;
-  while (r < kArcMaxRadius && area.contains(goal + r * dir, params.defender_area_margin)) {
-    r += kArcStep;
+  // The first radius of the march kArcStep, 2 kArcStep, ... (summed as the march sums them)
+  // whose point is out of the area: a ray from a point in a rectangle leaves it once, so the
+  // radii in it are a prefix of the march and a bisection finds the end (this runs for every
+  // defender role every tick).
+  const std::span<const double> radii = arc_radii();
+  const auto outside = [&](std::size_t k) {
+    return !(radii[k] < kArcMaxRadius && area.contains(goal + radii[k] * dir, params.defender_area_margin));
+  };
+  std::size_t lo = 0, hi = radii.size() - 1;  // outside(hi) holds: radii.back() >= kArcMaxRadius
+  if (outside(lo)) hi = lo;
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (outside(mid) ? hi : lo) = mid;
   }
+  const double r = radii[hi];
   return inside_field(field, goal + r * dir, params.field_margin);
 }
 
